@@ -1,0 +1,11 @@
+# One shared library: self-registering models (run-time selection) are never
+# dropped by the linker, which can happen with static libraries.
+file(GLOB_RECURSE SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sphbasin SHARED ${SPH_SOURCES})
+target_include_directories(sphbasin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(sphbasin PUBLIC SPH_REAL=${SPH_REAL})
+target_link_libraries(sphbasin PUBLIC
+  MPI::MPI_CXX OpenMP::OpenMP_CXX Eigen3::Eigen
+  ${HDF5_C_LIBRARIES} ${VTK_LIBRARIES})
+target_include_directories(sphbasin SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+vtk_module_autoinit(TARGETS sphbasin MODULES ${VTK_LIBRARIES})
