@@ -1,0 +1,49 @@
+// setupCase: builds the initial particles 0/particles.h5 from system/setupDict.
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+
+#include "core/ArgList.hpp"
+#include "geometry/CaseBuilder.hpp"
+#include "io/CaseDirectory.hpp"
+#include "io/ParticleFile.hpp"
+#include "io/TimeFolderWriter.hpp"
+
+using namespace sph;
+
+int main(int argc, char** argv) {
+  return runProgram([&] {
+    ArgList args("setupCase", "Builds the initial particle set 0/particles.h5 from system/setupDict.");
+    args.addDryRunOption();
+    if (!args.parse(argc, argv)) return 0;
+    CaseDirectory cd(args.caseDir());
+    const Dictionary setup = Dictionary::read(cd.system("setupDict"));
+    const Dictionary sphProps = Dictionary::read(cd.constant("sphProperties"));
+    const Dictionary physDict = Dictionary::read(cd.constant("physicalProperties"));
+    const PhysicalProperties phys = PhysicalProperties::read(physDict);
+    CaseBuildResult r = buildCase(setup, sphProps, phys);
+    setup.warnUnused(std::cerr);
+
+    const ParticleStore& ps = r.particles;
+    std::cout << "setupCase: " << ps.dimension << "D, dx = " << ps.dx << " m, h = " << r.h << " m\n";
+    for (const auto& g : r.groups)
+      std::cout << "  " << std::left << std::setw(20) << g.name << std::setw(10) << g.role << std::right
+                << std::setw(12) << g.count << " particles\n";
+    std::cout << "  total " << ps.size() << " particles (fluid " << ps.count(ParticleType::fluid) << ")\n";
+    // Store: 3 positions (f64), 3 velocities, density, pressure, mass (real), id, type, group.
+    const double bytes = 3 * 8.0 + 6 * sizeof(real) + 8 + 1 + 2;
+    std::cout << "  memory of the particle store " << std::setprecision(3) << ps.size() * bytes / 1048576.0
+              << " MiB (" << bytes << " bytes per particle)\n";
+    std::cout << "  domain (" << r.domainMin.transpose() << ") (" << r.domainMax.transpose() << ")\n";
+    std::cout << "  tallest fluid column " << r.Hmax << " m, c0 = " << r.c0
+              << " m/s, suggested initial deltaT = " << 0.2 * r.h / r.c0 << " s (CFL 0.2)\n";
+    if (args.found("dry-run")) {
+      std::cout << "dry run: nothing written\n";
+      return 0;
+    }
+    writeTimeFolder(cd.timePath("0"), ps);
+    writeTemporalXdmf(cd.root());
+    std::cout << "wrote " << (cd.timePath("0") / "particles.h5").string() << "\n";
+    return 0;
+  });
+}

@@ -1,0 +1,34 @@
+#pragma once
+// Builds the initial particle set of a case from system/setupDict (what setupCase does):
+// geometry entries applied in order, each as fluid, wall, structure or cut; hydrostatic
+// initial density (formulas.md (e)); mass rho0·dx^dim; ids unique.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/Dictionary.hpp"
+#include "core/PhysicalProperties.hpp"
+#include "particles/ParticleStore.hpp"
+
+namespace sph {
+
+struct GroupSummary {
+  std::string name, role;
+  std::size_t count = 0;
+};
+
+struct CaseBuildResult {
+  ParticleStore particles;
+  std::vector<GroupSummary> groups;
+  Vec3 domainMin, domainMax;
+  double c0 = 0, Hmax = 0, h = 0;
+};
+
+// The domain box: setupDict's `domain { min; max; }`, else the bounding box of the particles
+// grown by 10 % of its extent (and by its height upward, for splashes).
+void domainBox(const Dictionary* setupDict, const ParticleStore& ps, Vec3& min, Vec3& max);
+
+CaseBuildResult buildCase(const Dictionary& setupDict, const Dictionary& sphProperties,
+                          const PhysicalProperties& phys);
+
+}  // namespace sph

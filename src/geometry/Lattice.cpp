@@ -1,0 +1,87 @@
+#include "geometry/Lattice.hpp"
+
+#include <cmath>
+#include <unordered_set>
+
+namespace sph {
+
+namespace {
+// Number of lattice points start + i·dx within [lo, hi] (tolerant to round-off).
+long countAlong(double start, double hi, double dx) {
+  return static_cast<long>(std::floor((hi - start) / dx + 1e-9)) + 1;
+}
+
+struct Key {
+  long a, b, c;
+  bool operator==(const Key&) const = default;
+};
+struct KeyHash {
+  std::size_t operator()(const Key& k) const {
+    return std::hash<long>()(k.a * 73856093L ^ k.b * 19349663L ^ k.c * 83492791L);
+  }
+};
+}  // namespace
+
+std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension) {
+  std::vector<Vec3> pts;
+  const long nx = countAlong(min.x() + dx / 2, max.x(), dx);
+  const long nz = countAlong(min.z() + dx / 2, max.z(), dx);
+  const long ny = dimension == 3 ? countAlong(min.y() + dx / 2, max.y(), dx) : 1;
+  if (nx <= 0 || ny <= 0 || nz <= 0) return pts;
+  pts.reserve(static_cast<std::size_t>(nx * ny * nz));
+  for (long k = 0; k < nz; ++k)
+    for (long j = 0; j < ny; ++j)
+      for (long i = 0; i < nx; ++i)
+        pts.emplace_back(min.x() + dx / 2 + i * dx, dimension == 3 ? min.y() + dx / 2 + j * dx : 0.0,
+                         min.z() + dx / 2 + k * dx);
+  return pts;
+}
+
+std::vector<Vec3> boxWallLattice(const Vec3& min, const Vec3& max, double dx, int dimension,
+                                 const WallLayout& layout) {
+  std::vector<Vec3> pts;
+  std::unordered_set<Key, KeyHash> seen;
+  const double q = dx / 64;  // de-duplication resolution
+  auto add = [&](const Vec3& p) {
+    Key k{std::lround(p.x() / q), std::lround(p.y() / q), std::lround(p.z() / q)};
+    if (seen.insert(k).second) pts.push_back(p);
+  };
+  const std::array<int, 3> axes = {0, 1, 2};
+  for (int layer = 0; layer < layout.layers; ++layer) {
+    const double d = (0.5 + layer * layout.layerSpacing) * dx;
+    // Tangential offset: unstaggered layers sit on the fluid lattice (dx/2 from min).
+    const double offset = (layout.stagger && layer % 2 == 1) ? 0.0 : dx / 2;
+    for (int axis : axes) {
+      if (dimension == 2 && axis == 1) continue;
+      for (int side = 0; side < 2; ++side) {
+        if (layout.open[2 * axis + side]) continue;
+        const double normalCoord = side == 0 ? min[axis] - d : max[axis] + d;
+        // The face spans the grown box along the tangential axes, except toward open faces.
+        std::array<double, 3> lo{}, hi{}, start{};
+        std::array<long, 3> n{1, 1, 1};
+        for (int t : axes) {
+          if (t == axis || (dimension == 2 && t == 1)) continue;
+          lo[t] = layout.open[2 * t] ? min[t] : min[t] - d;
+          hi[t] = layout.open[2 * t + 1] ? max[t] : max[t] + d;
+          // First lattice point min + offset + m·dx at or above lo.
+          const double m = std::ceil((lo[t] - (min[t] + offset)) / dx - 1e-9);
+          start[t] = min[t] + offset + m * dx;
+          n[t] = countAlong(start[t], hi[t], dx);
+        }
+        for (long a = 0; a < n[0]; ++a)
+          for (long b = 0; b < n[1]; ++b)
+            for (long c = 0; c < n[2]; ++c) {
+              Vec3 p;
+              const long idx[3] = {a, b, c};
+              for (int t : axes) p[t] = start[t] + idx[t] * dx;
+              p[axis] = normalCoord;
+              if (dimension == 2) p.y() = 0;
+              add(p);
+            }
+      }
+    }
+  }
+  return pts;
+}
+
+}  // namespace sph

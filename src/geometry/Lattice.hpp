@@ -1,0 +1,28 @@
+#pragma once
+// Particle lattices: fluid points of spacing dx inside a box, and layered wall points on a
+// box's faces (the paper's staggered layers, §2.3.1).
+#include <array>
+#include <vector>
+
+#include "core/Types.hpp"
+
+namespace sph {
+
+// Points min + dx/2 + i·dx inside [min, max] (2D: the x–z plane, y = 0).
+std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension);
+
+struct WallLayout {
+  int layers = 2;              // number of boundary layers
+  double layerSpacing = 0.5;   // normal distance between layers, in units of dx
+  bool stagger = true;         // odd layers shifted by dx/2 along the face
+  // Faces without wall, index 0..5 = xMin xMax yMin yMax zMin zMax (2D ignores y faces).
+  std::array<bool, 6> open{};
+};
+
+// Wall points outside the faces of [min, max]: layer k lies at the normal distance
+// (1/2 + k·layerSpacing)·dx outside each closed face, so the fluid lattice (dx/2 inside)
+// and the first layer are dx apart. Edges and corners are filled, without duplicates.
+std::vector<Vec3> boxWallLattice(const Vec3& min, const Vec3& max, double dx, int dimension,
+                                 const WallLayout& layout);
+
+}  // namespace sph

@@ -1,0 +1,35 @@
+#pragma once
+// Geometry entries of system/setupDict (run-time selected by `type`): a shape knows its
+// inside, its bounding box, and how to lay fluid and boundary particles.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/Dictionary.hpp"
+#include "core/Registry.hpp"
+#include "geometry/Lattice.hpp"
+
+namespace sph {
+
+struct LatticeContext {
+  double dx = 0;
+  int dimension = 3;
+  WallLayout wallLayout;  // defaults from setupDict's wallLayout, overridable per entry
+};
+
+class Shape {
+ public:
+  using Selector = Registry<Shape, const Dictionary&, const LatticeContext&>;
+  virtual ~Shape() = default;
+  virtual bool inside(const Vec3& p) const = 0;
+  // Fluid lattice points inside the shape.
+  virtual std::vector<Vec3> fluidPoints() const = 0;
+  // Walls around the shape with fluid inside it (a tank): layers outside its faces.
+  virtual std::vector<Vec3> containerWallPoints() const = 0;
+  // A solid body with fluid outside (a structure): layers inside its surface.
+  virtual std::vector<Vec3> solidBodyPoints() const = 0;
+
+  static std::unique_ptr<Shape> create(const Dictionary& d, const LatticeContext& ctx);
+};
+
+}  // namespace sph

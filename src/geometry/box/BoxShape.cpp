@@ -1,0 +1,72 @@
+#include "geometry/box/BoxShape.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+SPH_REGISTER(Shape, BoxShape, "box");
+
+namespace {
+const std::vector<std::string> faceNames = {"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
+
+// Reads a layout override from an entry (layers, layerSpacing, stagger, open).
+WallLayout readLayout(const Dictionary& d, WallLayout w) {
+  w.layers = static_cast<int>(d.getLabelOr("layers", w.layers));
+  w.layerSpacing = d.getScalarOr("layerSpacing", w.layerSpacing);
+  w.stagger = d.getBoolOr("stagger", w.stagger);
+  if (w.layers < 1) d.error("layers", "expected at least 1 boundary layer");
+  if (!(w.layerSpacing > 0)) d.error("layerSpacing", "expected a positive spacing (in units of dx)");
+  if (d.found("open")) {
+    for (const auto& f : d.getWordList("open")) {
+      auto it = std::find(faceNames.begin(), faceNames.end(), f);
+      if (it == faceNames.end()) d.error("open", "Unknown face '" + f + "'; valid: " + joinNames(faceNames));
+      w.open[static_cast<std::size_t>(it - faceNames.begin())] = true;
+    }
+  }
+  return w;
+}
+}  // namespace
+
+BoxShape::BoxShape(const Dictionary& d, const LatticeContext& ctx) : ctx_(ctx) {
+  min_ = d.getVector("min");
+  max_ = d.getVector("max");
+  for (int a = 0; a < 3; ++a) {
+    if (ctx.dimension == 2 && a == 1) continue;
+    if (!(max_[a] > min_[a])) d.error("max", "expected max > min in every direction");
+  }
+  if (ctx.dimension == 2) min_.y() = max_.y() = 0;
+  ctx_.wallLayout = readLayout(d, ctx.wallLayout);
+}
+
+bool BoxShape::inside(const Vec3& p) const {
+  for (int a = 0; a < 3; ++a) {
+    if (ctx_.dimension == 2 && a == 1) continue;
+    if (p[a] < min_[a] || p[a] > max_[a]) return false;
+  }
+  return true;
+}
+
+std::vector<Vec3> BoxShape::fluidPoints() const { return fillBoxLattice(min_, max_, ctx_.dx, ctx_.dimension); }
+
+std::vector<Vec3> BoxShape::containerWallPoints() const {
+  return boxWallLattice(min_, max_, ctx_.dx, ctx_.dimension, ctx_.wallLayout);
+}
+
+std::vector<Vec3> BoxShape::solidBodyPoints() const {
+  // Lattice points inside the box within `layers` spacings of its surface.
+  const double dx = ctx_.dx;
+  const double thickness = ctx_.wallLayout.layers * dx;
+  std::vector<Vec3> pts;
+  for (const auto& p : fillBoxLattice(min_, max_, dx, ctx_.dimension)) {
+    double dmin = 1e300;
+    for (int a = 0; a < 3; ++a) {
+      if (ctx_.dimension == 2 && a == 1) continue;
+      dmin = std::min({dmin, p[a] - min_[a], max_[a] - p[a]});
+    }
+    if (dmin < thickness) pts.push_back(p);
+  }
+  return pts;
+}
+
+}  // namespace sph

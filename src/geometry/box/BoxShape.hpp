@@ -1,0 +1,21 @@
+#pragma once
+// An axis-aligned box: `min (x y z); max (x y z);` and, for container walls, `open (zMax);`
+// listing faces without wall (xMin xMax yMin yMax zMin zMax).
+#include "geometry/Shape.hpp"
+
+namespace sph {
+
+class BoxShape : public Shape {
+ public:
+  BoxShape(const Dictionary& d, const LatticeContext& ctx);
+  bool inside(const Vec3& p) const override;
+  std::vector<Vec3> fluidPoints() const override;
+  std::vector<Vec3> containerWallPoints() const override;
+  std::vector<Vec3> solidBodyPoints() const override;
+
+ private:
+  Vec3 min_, max_;
+  LatticeContext ctx_;
+};
+
+}  // namespace sph

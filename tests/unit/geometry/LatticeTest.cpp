@@ -1,0 +1,174 @@
+// Lattice and setupCase tests: counts, mass, wall layers, spacing, ids (issue: foundation).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "geometry/CaseBuilder.hpp"
+#include "geometry/Hydrostatics.hpp"
+#include "geometry/Lattice.hpp"
+
+using namespace sph;
+
+namespace {
+double minDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double d = 1e300;
+  for (const auto& p : a)
+    for (const auto& q : b) d = std::min(d, (p - q).norm());
+  return d;
+}
+
+const char* damBreakSetup = R"(
+dimension 2;
+dx 0.05;
+depth 0.6;
+wallLayout { layers 2; layerSpacing 0.5; stagger yes; }
+geometry
+{
+    tank   { type box; role wall;  min (0 0 0); max (1.6 0 1); open (zMax); }
+    column { type box; role fluid; min (0 0 0); max (0.4 0 $depth); }
+}
+)";
+const char* sphProps = "coefSound 10; hCoef 1.5;";
+const char* physProps = "rho0 1000; nu 1e-6; g (0 0 -9.81);";
+
+CaseBuildResult build(const std::string& setup) {
+  return buildCase(Dictionary::parse(setup, "setupDict"), Dictionary::parse(sphProps, "sphProperties"),
+                   PhysicalProperties::read(Dictionary::parse(physProps, "physicalProperties")));
+}
+}  // namespace
+
+TEST(Lattice, FluidBoxCountAndMassMatchVolume2D) {
+  const double dx = 0.01;
+  auto pts = fillBoxLattice({0, 0, 0}, {1, 0, 2}, dx, 2);
+  EXPECT_EQ(pts.size(), 100u * 200u);
+  const double mass = 1000 * dx * dx * pts.size();
+  EXPECT_NEAR(mass, 1000 * 1.0 * 2.0, 1000 * dx * dx);
+  for (const auto& p : pts) {
+    EXPECT_GE(p.x(), dx / 2 - 1e-12);
+    EXPECT_LE(p.z(), 2 - dx / 2 + 1e-12);
+  }
+}
+
+TEST(Lattice, FluidBoxCountMatchesVolume3DNonMultiple) {
+  const double dx = 0.03;  // 0.5/0.03 is not an integer: count within one layer of particles
+  auto pts = fillBoxLattice({0, 0, 0}, {0.5, 0.4, 0.3}, dx, 3);
+  const double V = 0.5 * 0.4 * 0.3;
+  // Centres dx/2 + i·dx inside the box: 17 along x (0.495 < 0.5), 13 along y, 10 along z.
+  EXPECT_EQ(pts.size(), 17u * 13u * 10u);
+  EXPECT_LT(std::abs(pts.size() * dx * dx * dx - V), V * 3 * dx / 0.3);
+}
+
+TEST(Lattice, WallLayersCountAndSpacing2D) {
+  const double dx = 0.1;
+  WallLayout w;  // two staggered layers, dx/2 apart
+  w.open[5] = true;
+  auto pts = boxWallLattice({0, 0, 0}, {1, 0, 1}, dx, 2, w);
+  // Layer 0 at dx/2 outside: bottom 12 points (x = -0.05..1.05), sides 11 each above it.
+  // Layer 1 at dx outside, staggered: bottom 13 points (x = -0.1..1.1), sides 11 each above it (z = 0..1).
+  std::size_t layer0 = 0, layer1 = 0;
+  for (const auto& p : pts) {
+    const double dOut = std::max({-p.x(), p.x() - 1, -p.z()});
+    if (std::abs(dOut - 0.05) < 1e-9) ++layer0;
+    else if (std::abs(dOut - 0.1) < 1e-9) ++layer1;
+    else ADD_FAILURE() << "point off the layers at " << p.transpose();
+  }
+  EXPECT_EQ(layer0, 12u + 2 * 10u);
+  EXPECT_EQ(layer1, 13u + 2 * 11u);
+  // Neighbouring points of one layer are dx apart; the layers dx/sqrt(2) apart (staggered).
+  double dmin = 1e300;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = i + 1; j < pts.size(); ++j) dmin = std::min(dmin, (pts[i] - pts[j]).norm());
+  EXPECT_NEAR(dmin, dx / std::sqrt(2.0), 1e-9);
+}
+
+TEST(Lattice, ClosedBox3DHasNoDuplicatesAndCoversCorners) {
+  const double dx = 0.1;
+  WallLayout w;
+  w.layers = 1;
+  auto pts = boxWallLattice({0, 0, 0}, {0.5, 0.5, 0.5}, dx, 3, w);
+  // A single layer at dx/2 outside: the surface of a 7×7×7 lattice cube = 7³ − 5³ points.
+  EXPECT_EQ(pts.size(), 343u - 125u);
+  std::set<std::tuple<long, long, long>> keys;
+  for (const auto& p : pts) keys.insert({std::lround(p.x() * 1e6), std::lround(p.y() * 1e6), std::lround(p.z() * 1e6)});
+  EXPECT_EQ(keys.size(), pts.size());
+}
+
+TEST(CaseBuilder, DamBreakGroupsIdsAndSpacing) {
+  CaseBuildResult r = build(damBreakSetup);
+  const ParticleStore& ps = r.particles;
+  ASSERT_EQ(ps.groupNames, (std::vector<std::string>{"tank", "column"}));
+  EXPECT_EQ(ps.count(ParticleType::fluid), 8u * 12u);
+  EXPECT_EQ(r.groups[1].count, 96u);
+  std::set<std::uint64_t> ids(ps.id.begin(), ps.id.end());
+  EXPECT_EQ(ids.size(), ps.size());
+  std::vector<Vec3> fluid, wall;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    (ps.type[i] == 0 ? fluid : wall).emplace_back(ps.x[i], ps.y[i], ps.z[i]);
+    EXPECT_EQ(ps.group[i], ps.type[i] == 0 ? 1 : 0);
+    EXPECT_DOUBLE_EQ(ps.mass[i], 1000 * 0.05 * 0.05);
+  }
+  EXPECT_GE(minDistance(fluid, wall), 0.05 / 2);
+  EXPECT_NEAR(minDistance(fluid, wall), 0.05, 1e-12);
+  // Total fluid mass equals rho0 times the column's area, within one particle's worth.
+  EXPECT_NEAR(96 * ps.mass[0], 1000 * 0.4 * 0.6, ps.mass[0]);
+}
+
+TEST(CaseBuilder, HydrostaticInitialDensityIsTaitConsistent) {
+  CaseBuildResult r = build(damBreakSetup);
+  const ParticleStore& ps = r.particles;
+  EXPECT_NEAR(r.Hmax, 0.6, 1e-12);
+  EXPECT_NEAR(r.c0, 10 * std::sqrt(9.81 * 0.6), 1e-9);
+  const double B = r.c0 * r.c0 * 1000 / 7;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.type[i] != 0) continue;
+    const double depth = 0.6 - ps.z[i];
+    // Tait pressure of the initial density equals rho0 g (depth) (formulas.md (e)).
+    EXPECT_NEAR(ps.p[i], 1000 * 9.81 * depth, 1e-6 * 1000 * 9.81 * 0.6);
+    EXPECT_NEAR(ps.p[i], B * (std::pow(ps.rho[i] / 1000, 7) - 1), 1e-6);
+  }
+}
+
+TEST(CaseBuilder, LaterEntriesReplaceAndCutRemoves) {
+  const std::string setup = R"(
+dimension 2; dx 0.1;
+geometry
+{
+    water { type box; role fluid; min (0 0 0); max (1 0 1); }
+    hole  { type box; role cut;   min (0 0 0); max (0.5 0 0.5); }
+    block { type box; role structure; min (0.5 0 0.5); max (0.7 0 0.7); layers 1; }
+}
+)";
+  CaseBuildResult r = build(setup);
+  const ParticleStore& ps = r.particles;
+  EXPECT_EQ(r.groups[1].count, 0u);
+  EXPECT_EQ(ps.count(ParticleType::structure), 4u);
+  EXPECT_EQ(ps.count(ParticleType::fluid), 100u - 25u - 4u);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.type[i] == 0) {
+      EXPECT_FALSE(ps.x[i] < 0.5 && ps.z[i] < 0.5);
+    }
+  }
+}
+
+TEST(CaseBuilder, ErrorsNameTheKey) {
+  try {
+    build("dimension 4; dx 0.1; geometry { a { type box; role fluid; min (0 0 0); max (1 0 1); } }");
+    FAIL();
+  } catch (const FatalIOError& e) {
+    EXPECT_EQ(e.key(), "dimension");
+  }
+  try {
+    build("dimension 2; dx 0.1; geometry { a { type sphere; role fluid; } }");
+    FAIL();
+  } catch (const FatalIOError& e) {
+    EXPECT_NE(std::string(e.what()).find("valid: box"), std::string::npos) << e.what();
+  }
+  try {
+    build("dimension 2; dx 0.1; geometry { a { type box; role water; min (0 0 0); max (1 0 1); } }");
+    FAIL();
+  } catch (const FatalIOError& e) {
+    EXPECT_NE(std::string(e.what()).find("fluid wall structure cut"), std::string::npos) << e.what();
+  }
+}
