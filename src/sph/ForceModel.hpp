@@ -1,0 +1,55 @@
+#pragma once
+// What one force evaluation reads and writes, and the interface of a compiled pair-loop
+// combination (DESIGN §9, tier 2: the loop is a template; this is its one virtual call per
+// evaluation).
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "core/Types.hpp"
+#include "particles/ParticleStore.hpp"
+#include "sph/TaitEOS.hpp"
+
+namespace sph {
+
+class CellList;
+
+// Rates per particle, in store order: acceleration (fluid, gravity included; zero for
+// boundary particles) and density rate (all particles).
+struct Rates {
+  std::vector<real> ax, ay, az, drho;
+  void resize(std::size_t n) {
+    ax.resize(n);
+    ay.resize(n);
+    az.resize(n);
+    drho.resize(n);
+  }
+};
+
+// Reductions the time step needs (exact under any thread count: max only).
+struct ForceStats {
+  double maxAccel2 = 0;  // max over fluid of |a|^2
+  double maxMu = 0;      // max over pairs in support of |u_ij . r_ij| / (r_ij^2 + eta^2)
+};
+
+// Constants of the pair terms, from SchemeSettings.
+struct PairParams {
+  int dim = 3;
+  double h = 0, dx = 0;
+  TaitEOS eos;
+  std::array<double, 3> g{0, 0, -9.81};
+  double nu0 = 1e-6, alpha = 0, delta = 0, beta = 0.7;
+  bool modifiedDBC = true;
+  double skin = 0;  // absolute skin s of the cell list [m]: cells are 2h + s
+};
+
+class ForceModel {
+ public:
+  virtual ~ForceModel() = default;
+  // Pressure from density (Eq. 10) for every particle, boundary pressure (modified DBC,
+  // Eq. 13-15), then continuity (Eq. 11) and momentum (Eq. 12) over the cell list, which
+  // must match the store's order. Writes ps.p and rates.
+  virtual ForceStats compute(ParticleStore& ps, const CellList& cells, Rates& rates) = 0;
+};
+
+}  // namespace sph

@@ -1,0 +1,104 @@
+#include "sph/ReadSchemeSettings.hpp"
+
+#include <cmath>
+
+namespace sph {
+
+namespace {
+
+template <class E, std::size_t N>
+E choose(const Dictionary& d, const std::string& key, const E (&values)[N], E def) {
+  std::vector<std::string> names;
+  for (E v : values) names.emplace_back(toName(v));
+  const std::string w = d.getChoiceOr(key, names, toName(def));
+  for (E v : values)
+    if (w == toName(v)) return v;
+  return def;
+}
+
+// A model given either as `key { type T; ... }` or as `key T;`.
+template <class E, std::size_t N>
+E chooseModel(const Dictionary& d, const std::string& key, const E (&values)[N], E def,
+              const Dictionary*& sub) {
+  sub = d.isDict(key) ? d.subDictPtr(key) : nullptr;
+  if (sub) return choose(*sub, "type", values, def);
+  return choose(d, key, values, def);
+}
+
+double positive(const Dictionary& d, const std::string& key, double def, bool allowZero = false) {
+  const double v = d.getScalarOr(key, def);
+  if (!(allowZero ? v >= 0 : v > 0) || !std::isfinite(v))
+    d.error(key, std::string("expected a number ") + (allowZero ? ">= 0" : "> 0"));
+  return v;
+}
+
+}  // namespace
+
+SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties& phys, int dimension,
+                                  double dx, double Hmax) {
+  SchemeSettings s;
+  s.dimension = dimension;
+  s.dx = dx;
+  s.kernel = choose(d, "kernel", {KernelType::WendlandC2, KernelType::cubicSpline}, s.kernel);
+  s.hCoef = positive(d, "hCoef", s.hCoef);
+  s.precision = choose(d, "precision", {PairPrecision::single, PairPrecision::double_}, s.precision);
+  const SoundSpeed snd = SoundSpeed::read(d, phys, Hmax);
+  s.c0 = snd.c0;
+  s.gamma = snd.gamma;
+  if (!(s.gamma >= 1)) d.error("gamma", "expected a Tait exponent >= 1");
+  s.rho0 = phys.rho0;
+  s.nu0 = phys.nu;
+  s.gravity = {phys.g.x(), dimension == 2 ? 0.0 : phys.g.y(), phys.g.z()};
+
+  const Dictionary* sub = nullptr;
+  s.viscosity =
+      chooseModel(d, "viscosity", {ViscosityType::laminar, ViscosityType::artificial}, s.viscosity, sub);
+  if (sub && s.viscosity == ViscosityType::artificial) s.alpha = positive(*sub, "alpha", s.alpha, true);
+
+  s.densityDiffusion = chooseModel(
+      d, "densityDiffusion",
+      {DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi, DensityDiffusionType::Fourtakas},
+      s.densityDiffusion, sub);
+  if (sub && s.densityDiffusion != DensityDiffusionType::none)
+    s.delta = positive(*sub, "delta", s.delta, true);
+
+  s.boundary = chooseModel(d, "boundary", {BoundaryType::modifiedDBC, BoundaryType::DBC}, s.boundary, sub);
+  if (sub && s.boundary == BoundaryType::modifiedDBC) {
+    s.beta = sub->getScalarOr("beta", s.beta);
+    if (!(s.beta >= 0 && s.beta <= 1)) sub->error("beta", "expected a blending factor in [0, 1] (Eq. 13)");
+  }
+
+  s.integrator = chooseModel(d, "timeIntegration", {IntegratorType::symplectic, IntegratorType::verlet},
+                             s.integrator, sub);
+  if (sub) {
+    s.cflNumber = sub->getScalarOr("cflNumber", s.cflNumber);
+    if (!(s.cflNumber > 0 && s.cflNumber <= 1)) sub->error("cflNumber", "expected a number in (0, 1]");
+    if (s.integrator == IntegratorType::verlet) {
+      s.verletSteps = int(sub->getLabelOr("verletSteps", s.verletSteps));
+      if (s.verletSteps < 1) sub->error("verletSteps", "expected a whole number >= 1");
+    }
+  }
+
+  s.neighbourSkin = d.getScalarOr("neighbourSkin", s.neighbourSkin);
+  if (!(s.neighbourSkin >= 0 && s.neighbourSkin <= 1))
+    d.error("neighbourSkin", "expected a fraction of the cell size 2h in [0, 1]");
+  if (d.found("densityBounds")) {
+    const auto b = d.getScalarList("densityBounds");
+    if (b.size() != 2 || !(b[0] > 0 && b[0] < 1 && b[1] > 1))
+      d.error("densityBounds", "expected (min max) as fractions of rho0 with 0 < min < 1 < max");
+    s.rhoMinFactor = b[0];
+    s.rhoMaxFactor = b[1];
+  }
+  // Models of the paper not built yet: accepted only when switched off, so no scheme is
+  // silently other than what the dictionary says.
+  for (const char* key : {"kernelCorrection", "turbulence"}) {
+    if (!d.found(key)) continue;
+    if (d.isDict(key))
+      d.subDict(key).getChoice("type", {"none"});
+    else
+      d.getChoice(key, {"none"});
+  }
+  return s;
+}
+
+}  // namespace sph

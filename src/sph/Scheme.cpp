@@ -1,0 +1,220 @@
+#include "sph/Scheme.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "sph/BuiltSchemes.hpp"
+
+namespace sph {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+const char* typeName(std::uint8_t t) {
+  switch (t) {
+    case 0:
+      return "fluid";
+    case 1:
+      return "wall";
+    case 2:
+      return "paddle";
+    case 3:
+      return "structure";
+  }
+  return "unknown type";
+}
+}  // namespace
+
+std::vector<std::string> Scheme::builtCombinations() { return builtForceModelNames(); }
+
+std::unique_ptr<Scheme> Scheme::create(const SchemeSettings& s) {
+  s.validate();
+  PairParams p;
+  p.dim = s.dimension;
+  p.h = s.h();
+  p.dx = s.dx;
+  p.eos = TaitEOS(s.rho0, s.c0, s.gamma);
+  p.g = s.gravity;
+  if (s.dimension == 2) p.g[1] = 0;
+  p.nu0 = s.nu0;
+  p.alpha = s.alpha;
+  p.delta = s.delta;
+  p.beta = s.beta;
+  p.modifiedDBC = s.boundary == BoundaryType::modifiedDBC;
+  p.skin = 2.0 * p.h * s.neighbourSkin;
+  const std::string name = s.combinationName();
+  auto forces = makeForceModel(name, p);
+  if (!forces)
+    throw FatalError("The scheme combination '" + name + "' is not built; built: " + joinNames(builtCombinations()));
+  auto scheme = std::make_unique<Scheme>(s, std::move(forces));
+  scheme->prm_ = p;
+  return scheme;
+}
+
+Scheme::Scheme(const SchemeSettings& s, std::unique_ptr<ForceModel> forces)
+    : settings_(s), forces_(std::move(forces)), integrator_(Integrator::create(s)) {
+  prm_.h = s.h();
+  prm_.skin = 2.0 * prm_.h * s.neighbourSkin;
+  nuMax_ = s.viscosity == ViscosityType::laminar ? s.nu0 : s.alpha * s.h() * s.c0 / (2.0 * (s.dimension + 2));
+}
+
+Scheme::~Scheme() = default;
+
+double Scheme::deltaTLimit(const ForceStats& st) const {
+  const double h = prm_.h;
+  const double a = std::sqrt(st.maxAccel2);
+  const double dtf = a > 0 ? std::sqrt(h / a) : std::numeric_limits<double>::infinity();
+  const double dtcv = h / (settings_.c0 + h * st.maxMu);
+  double dt = settings_.cflNumber * std::min(dtf, dtcv);
+  if (nuMax_ > 0) dt = std::min(dt, 0.125 * h * h / nuMax_);
+  return std::min(dt, settings_.maxDeltaT);
+}
+
+void Scheme::eosAll(ParticleStore& ps, bool fluidOnly) {
+  const TaitEOS eos = prm_.eos;
+  const std::size_t n = ps.size();
+  real* p = ps.p.data();
+  const real* rho = ps.rho.data();
+  const std::uint8_t* type = ps.type.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (!fluidOnly || type[i] == 0) p[i] = real(eos.pressure(rho[i]));
+}
+
+void Scheme::ensureNeighbours(ParticleStore& ps, double extra) {
+  // Safe while no particle can have moved half the skin since the sort (see CellList.hpp).
+  if (!needSort_ && cells_.numParticles() == ps.size() && dispSinceSort_ + extra <= 0.5 * prm_.skin) return;
+  const auto t0 = Clock::now();
+  cells_.build(ps, settings_.dimension, 2.0 * prm_.h + prm_.skin);
+  cells_.reorder(ps);
+  integrator_->reorder(cells_);
+  needSort_ = false;
+  dispSinceSort_ = 0;
+  ++timings_.sorts;
+  timings_.neighbourSearch += seconds(t0, Clock::now());
+}
+
+ForceStats Scheme::evaluateForces(ParticleStore& ps) {
+  ensureNeighbours(ps, 0.0);
+  const auto t0 = Clock::now();
+  const ForceStats st = forces_->compute(ps, cells_, rates_);
+  timings_.forces += seconds(t0, Clock::now());
+  ++timings_.evaluations;
+  return st;
+}
+
+void Scheme::initialise(ParticleStore& ps) {
+  const std::size_t n = ps.size();
+  for (const auto* v : {&ps.y, &ps.z, &ps.vx, &ps.vy, &ps.vz, &ps.rho, &ps.p, &ps.mass})
+    if (v->size() != n) throw FatalError("Scheme::initialise: particle store fields differ in length");
+  if (ps.id.size() != n || ps.type.size() != n || ps.group.size() != n)
+    throw FatalError("Scheme::initialise: particle store fields differ in length");
+  const double rmin = settings_.rhoMinFactor * settings_.rho0, rmax = settings_.rhoMaxFactor * settings_.rho0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.y[i]) && std::isfinite(ps.z[i]) &&
+                        std::isfinite(double(ps.vx[i])) && std::isfinite(double(ps.vy[i])) &&
+                        std::isfinite(double(ps.vz[i])) && std::isfinite(double(ps.mass[i]));
+    if (!finite || !(ps.rho[i] >= rmin && ps.rho[i] <= rmax) || !(ps.mass[i] > 0)) {
+      std::ostringstream os;
+      os << "Scheme::initialise: particle id " << ps.id[i] << " at (" << ps.x[i] << ' ' << ps.y[i] << ' '
+         << ps.z[i] << ") has a bad initial state (density " << ps.rho[i] << ", mass " << ps.mass[i]
+         << "; density must lie in [" << rmin << ", " << rmax << "])";
+      throw FatalError(os.str());
+    }
+  }
+  if (settings_.dimension == 2)
+    for (std::size_t i = 0; i < n; ++i)
+      if (ps.y[i] != 0 || ps.vy[i] != 0)
+        throw FatalError("Scheme::initialise: 2D needs y = 0 and vy = 0 (particle id " +
+                         std::to_string(ps.id[i]) + ")");
+  needSort_ = true;
+  eosAll(ps, false);
+  const ForceStats st = evaluateForces(ps);
+  stableDt_ = deltaTLimit(st);
+  integrator_->reset(ps);
+  lastRemoved_ = 0;
+  initialised_ = true;
+}
+
+void Scheme::checkState(ParticleStore& ps, double t) {
+  const std::size_t n = ps.size();
+  const double rmin = settings_.rhoMinFactor * settings_.rho0, rmax = settings_.rhoMaxFactor * settings_.rho0;
+  const double *x = ps.x.data(), *y = ps.y.data(), *z = ps.z.data();
+  const real *vx = ps.vx.data(), *vy = ps.vy.data(), *vz = ps.vz.data(), *rho = ps.rho.data();
+  std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = x[i] + y[i] + z[i] + double(vx[i]) + double(vy[i]) + double(vz[i]);
+    const bool ok = std::isfinite(s) && rho[i] >= rmin && rho[i] <= rmax;  // NaN density fails too
+    if (!ok) bad = std::min(bad, i);
+  }
+  if (bad == n) return;
+  std::ostringstream os;
+  os.precision(8);
+  const std::size_t i = bad;
+  const std::array<double, 3> pos{x[i], y[i], z[i]};
+  os << "Particle blow-up at step " << stepIndex_ + 1 << " (t = " << t << " s): " << typeName(ps.type[i])
+     << " particle id " << ps.id[i] << " at (" << pos[0] << ' ' << pos[1] << ' ' << pos[2] << ") velocity ("
+     << vx[i] << ' ' << vy[i] << ' ' << vz[i] << ") density " << rho[i] << " (bounds [" << rmin << ", " << rmax
+     << "]). The particles are left in the state at t = " << t - dtLast_ << " s.";
+  const std::uint64_t id = ps.id[i];
+  integrator_->restore(ps);
+  eosAll(ps, false);
+  needSort_ = true;
+  initialised_ = false;
+  throw ParticleBlowUp(os.str(), id, pos, stepIndex_ + 1);
+}
+
+void Scheme::removeOutside(ParticleStore& ps) {
+  const std::size_t n = ps.size();
+  const auto& lo = settings_.domainMin;
+  const auto& hi = settings_.domainMax;
+  const bool threeD = settings_.dimension == 3;
+  std::vector<std::uint8_t> flags(n, 0);
+  std::size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.type[i] != 0) continue;
+    const bool out = ps.x[i] < lo[0] || ps.x[i] > hi[0] || ps.z[i] < lo[2] || ps.z[i] > hi[2] ||
+                     (threeD && (ps.y[i] < lo[1] || ps.y[i] > hi[1]));
+    flags[i] = out;
+    count += out;
+  }
+  lastRemoved_ = count;
+  if (!count) return;
+  ps.eraseFlagged(flags);
+  integrator_->erase(flags);
+  totalRemoved_ += count;
+  needSort_ = true;
+}
+
+double Scheme::step(ParticleStore& ps, double t, double dt) {
+  if (!initialised_) throw FatalError("Scheme::step: call initialise() first (or again after a blow-up)");
+  if (!(dt > 0) || !std::isfinite(dt)) throw FatalError("Scheme::step: bad time step " + std::to_string(dt));
+  const auto t0 = Clock::now();
+  const double nsBefore = timings_.neighbourSearch, fBefore = timings_.forces;
+  double limit = std::numeric_limits<double>::infinity();
+  dtLast_ = dt;
+  integrator_->step(ps, rates_, dt, [&](double extra) {
+    ensureNeighbours(ps, extra);
+    limit = std::min(limit, deltaTLimit(evaluateForces(ps)));
+  });
+  dispSinceSort_ += integrator_->stepDisplacement();
+  checkState(ps, t + dt);
+  removeOutside(ps);
+  eosAll(ps, true);
+  ++stepIndex_;
+  ++timings_.steps;
+  timings_.particleSteps += ps.size();
+  const double all = seconds(t0, Clock::now());
+  timings_.integration += all - (timings_.neighbourSearch - nsBefore) - (timings_.forces - fBefore);
+  stableDt_ = limit;
+  return limit;
+}
+
+}  // namespace sph

@@ -1,0 +1,83 @@
+#pragma once
+// Everything the WCSPH scheme needs (DESIGN §4). A plain struct: the caller maps
+// constant/sphProperties and physicalProperties onto it; Scheme::create validates it.
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+enum class KernelType { WendlandC2, cubicSpline };
+enum class ViscosityType { laminar, artificial };
+enum class DensityDiffusionType { none, MolteniColagrossi, Fourtakas };
+enum class BoundaryType { modifiedDBC, DBC };
+enum class IntegratorType { symplectic, verlet };
+// Arithmetic of the per-pair loop. Positions are float64 either way; in `single` the pair
+// terms are formed in float from float64 position differences (as DualSPHysics does).
+enum class PairPrecision { single, double_ };
+
+struct SchemeSettings {
+  int dimension = 3;  // 2: x-z plane, gravity along -z, y column 0
+  double dx = 0;      // initial particle spacing [m]
+  double hCoef = 1.5;  // h = hCoef dx
+  KernelType kernel = KernelType::WendlandC2;
+
+  double rho0 = 1000;  // reference density [kg/m3]
+  double nu0 = 1e-6;   // laminar kinematic viscosity [m2/s], Eq. 7
+  std::array<double, 3> gravity{0, 0, -9.81};
+  double c0 = 0;      // speed of sound at rho0 [m/s]; >= 10 max speed (Eq. 10)
+  double gamma = 7;   // Tait exponent, Eq. 10
+
+  ViscosityType viscosity = ViscosityType::laminar;
+  double alpha = 0.01;  // Monaghan artificial viscosity coefficient
+  DensityDiffusionType densityDiffusion = DensityDiffusionType::none;
+  double delta = 0.1;  // delta-SPH coefficient
+  BoundaryType boundary = BoundaryType::modifiedDBC;
+  double beta = 0.7;  // modified DBC blending, Eq. 13
+
+  IntegratorType integrator = IntegratorType::symplectic;
+  int verletSteps = 40;  // Verlet: an Euler step every verletSteps steps
+  double cflNumber = 0.2;
+  double maxDeltaT = std::numeric_limits<double>::infinity();
+
+  // Fluid particles leaving this box are removed after each step (2D: y is ignored).
+  std::array<double, 3> domainMin{-std::numeric_limits<double>::infinity(),
+                                  -std::numeric_limits<double>::infinity(),
+                                  -std::numeric_limits<double>::infinity()};
+  std::array<double, 3> domainMax{std::numeric_limits<double>::infinity(),
+                                  std::numeric_limits<double>::infinity(),
+                                  std::numeric_limits<double>::infinity()};
+  // Density sanity bounds as fractions of rho0: outside [rhoMin, rhoMax] rho0 is a blow-up.
+  double rhoMinFactor = 0.5, rhoMaxFactor = 1.5;
+
+  // Neighbour search: cells of 2h (1 + neighbourSkin); the sorted order and cells are kept
+  // until some particle may have moved half the skin (then re-sorted). 0: re-sort before
+  // every force evaluation.
+  double neighbourSkin = 0.04;
+  PairPrecision precision = PairPrecision::single;
+
+  double h() const { return hCoef * dx; }
+  double B() const { return c0 * c0 * rho0 / gamma; }  // Eq. 10
+  // Throws FatalError naming the first bad value.
+  void validate() const;
+  // The name of the compiled pair-loop combination these settings need,
+  // e.g. "2D WendlandC2 artificial Fourtakas single".
+  std::string combinationName() const;
+};
+
+// Dictionary words <-> enums; an unknown word is a FatalError listing the valid ones.
+const char* toName(KernelType);
+const char* toName(ViscosityType);
+const char* toName(DensityDiffusionType);
+const char* toName(BoundaryType);
+const char* toName(IntegratorType);
+const char* toName(PairPrecision);
+KernelType kernelFromName(const std::string&);
+ViscosityType viscosityFromName(const std::string&);
+DensityDiffusionType densityDiffusionFromName(const std::string&);
+BoundaryType boundaryFromName(const std::string&);
+IntegratorType integratorFromName(const std::string&);
+PairPrecision precisionFromName(const std::string&);
+
+}  // namespace sph

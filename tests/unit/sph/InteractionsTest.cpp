@@ -1,0 +1,504 @@
+// Pair loop cross-check in the manner of SWIFT (DESIGN §9): a slow, obvious, serial O(N^2)
+// double-precision evaluation of Eq. 10-15 and the documented viscosity and density-diffusion
+// terms, compared with Scheme::evaluateForces (sorted cells, staged SIMD loop, OpenMP) for
+// every built combination. Plus momentum conservation, thread-count independence and errors.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <random>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "core/Error.hpp"
+#include "sph/BuiltSchemes.hpp"
+#include "sph/Scheme.hpp"
+
+using namespace sph;
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+using V3 = std::array<double, 3>;
+
+V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const V3& a) { return std::sqrt(dot(a, a)); }
+
+// Reference kernel, formulas.md (f): W(r) and dW/dr.
+struct RefKernel {
+  KernelType type;
+  int dim;
+  double h;
+  double alpha() const {
+    if (type == KernelType::WendlandC2) return dim == 2 ? 7 / (4 * pi * h * h) : 21 / (16 * pi * h * h * h);
+    return dim == 2 ? 10 / (7 * pi * h * h) : 1 / (pi * h * h * h);
+  }
+  double W(double r) const {
+    const double q = r / h;
+    if (q >= 2) return 0;
+    if (type == KernelType::WendlandC2) return alpha() * std::pow(1 - q / 2, 4) * (2 * q + 1);
+    return alpha() * (q < 1 ? 1 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * std::pow(2 - q, 3));
+  }
+  double dWdr(double r) const {
+    const double q = r / h;
+    if (q >= 2) return 0;
+    if (type == KernelType::WendlandC2) return alpha() * -5 * q * std::pow(1 - q / 2, 3) / h;
+    return alpha() * (q < 1 ? -3 * q + 2.25 * q * q : -0.75 * std::pow(2 - q, 2)) / h;
+  }
+  // grad_i W_ij for r_ij = r_i - r_j (zero at r = 0).
+  V3 grad(const V3& rij) const {
+    const double r = norm(rij);
+    if (r == 0) return {0, 0, 0};
+    const double f = dWdr(r) / r;
+    return {f * rij[0], f * rij[1], f * rij[2]};
+  }
+};
+
+// Small problems run on one thread: their OpenMP fork-joins would dominate (on a loaded machine
+// each can wait a time slice). The threaded path is tied to this one bitwise by InteractionsThreads.
+struct ScopedThreads {
+  int saved = omp_get_max_threads();
+  explicit ScopedThreads(int n) { omp_set_num_threads(n); }
+  ~ScopedThreads() { omp_set_num_threads(saved); }
+};
+
+struct Combo {
+  int dim;
+  KernelType kernel;
+  ViscosityType visc;
+  DensityDiffusionType diff;
+  BoundaryType bnd;
+  PairPrecision prec;
+};
+
+SchemeSettings settingsFor(const Combo& c) {
+  SchemeSettings s;
+  s.dimension = c.dim;
+  s.dx = 0.01;
+  s.hCoef = 1.3;
+  s.kernel = c.kernel;
+  s.c0 = 20;
+  s.gravity = {0, c.dim == 3 ? 0.7 : 0.0, -9.81};  // a y component in 3D tests g . r fully
+  // Large coefficients, so that every term is well above the comparison tolerance.
+  s.nu0 = 0.01;
+  s.viscosity = c.visc;
+  s.alpha = 0.3;
+  s.densityDiffusion = c.diff;
+  s.delta = 0.5;
+  s.boundary = c.bnd;
+  s.beta = 0.7;
+  s.precision = c.prec;
+  return s;
+}
+
+// Perturbed lattice of fluid over a few wall layers (type 1) and beside a moving paddle (type 2).
+ParticleStore perturbedBlock(int dim, double dx, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  ParticleStore ps;
+  std::uint64_t id = 100;
+  const int nx = dim == 2 ? 14 : 8, ny = dim == 2 ? 1 : 6, nz = dim == 2 ? 10 : 6, layers = 4;
+  const double mass2 = 1000 * dx * dx, mass3 = mass2 * dx;
+  const double m0 = dim == 2 ? mass2 : mass3;
+  auto jitter = [&](double a) { return a * dx * u(rng); };
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double x = i * dx + jitter(0.2), y = dim == 3 ? j * dx + jitter(0.2) : 0,
+                     z = k * dx + jitter(0.2);
+        ps.push_back(x, y, z, real(0.5 * u(rng)), real(dim == 3 ? 0.5 * u(rng) : 0), real(0.5 * u(rng)),
+                     real(1000 * (1 + 0.01 * u(rng))), 0, real(m0 * (1 + 0.1 * u(rng))), id++,
+                     ParticleType::fluid, 0);
+      }
+  // Bottom wall: layers below z = 0, wider than the fluid (lattice, at rest, rho >= rho0).
+  for (int l = 1; l <= layers; ++l)
+    for (int j = dim == 3 ? -layers : 0; j < (dim == 3 ? ny + layers : 1); ++j)
+      for (int i = -layers; i < nx + 2; ++i)
+        ps.push_back(i * dx, dim == 3 ? j * dx : 0, -l * dx, 0, 0, 0, real(1000 * (1 + 0.005 * (u(rng) + 1))),
+                     0, real(m0), id++, ParticleType::wall, 1);
+  // Paddle at the left (x < 0), moving.
+  for (int l = 1; l <= layers; ++l)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k)
+        ps.push_back(-l * dx, dim == 3 ? j * dx : 0, k * dx, real(0.3), 0, real(-0.1),
+                     real(1000 * (1 + 0.003 * l)), 0, real(m0), id++, ParticleType::paddle, 2);
+  // A wall particle with no fluid in reach (modified DBC falls back to the EOS).
+  ps.push_back(nx * dx + 0.1, 0, -0.1, 0, 0, 0, 1002, 0, real(m0), id++, ParticleType::wall, 1);
+  return ps;
+}
+
+struct RefResult {
+  std::map<std::uint64_t, V3> a;
+  std::map<std::uint64_t, double> drho, p;
+  // Magnitude scales: sum of |terms| (the comparison is relative to them). A pressure's scale is
+  // B (rho/rho0)^gamma + B, the size of what Eq. 10 subtracts (its round-off does not vanish at p = 0).
+  std::map<std::uint64_t, double> aMag, drhoMag, pMag;
+  double maxAccel2 = 0, maxMu = 0;
+};
+
+// The slow, obvious twin: Eq. 10-15, the viscosity and diffusion headers' formulas.
+RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
+  const std::size_t n = ps.size();
+  const double h = s.h(), rho0 = s.rho0, gam = s.gamma, B = s.c0 * s.c0 * rho0 / gam, eta2 = 0.01 * h * h;
+  const V3 g = {s.gravity[0], s.dimension == 3 ? s.gravity[1] : 0.0, s.gravity[2]};
+  const RefKernel K{s.kernel, s.dimension, h};
+  std::vector<V3> r(n), v(n);
+  std::vector<double> rho(n), m(n), p(n), Vol(n), pScale(n);
+  std::vector<bool> fluid(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    r[i] = {ps.x[i], ps.y[i], ps.z[i]};
+    v[i] = {ps.vx[i], ps.vy[i], ps.vz[i]};
+    rho[i] = ps.rho[i];
+    m[i] = ps.mass[i];
+    fluid[i] = ps.type[i] == 0;
+    p[i] = B * (std::pow(rho[i] / rho0, gam) - 1);  // Eq. 10
+    pScale[i] = B * (std::pow(rho[i] / rho0, gam) + 1);
+    Vol[i] = m[i] / rho[i];
+  }
+  RefResult out;
+  auto mu = [&](std::size_t i, std::size_t j) {
+    const V3 rij = sub(r[i], r[j]);
+    const double r2 = dot(rij, rij);
+    if (r2 >= 4 * h * h) return 0.0;
+    return std::abs(dot(sub(v[i], v[j]), rij)) / (r2 + eta2);
+  };
+  // Boundary particles: continuity from fluid (Eq. 11), modified DBC pressure (Eq. 13-15).
+  std::vector<double> pb = p;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (fluid[k]) continue;
+    double dr = 0, drMag = 0, num = 0, numMag = 0, den = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!fluid[j]) continue;
+      const V3 rkj = sub(r[k], r[j]);
+      const double t = Vol[j] * dot(sub(v[k], v[j]), K.grad(rkj));
+      dr += t;
+      drMag += std::abs(t);
+      const double w = Vol[j] * K.W(norm(rkj));
+      const double pj = p[j] + rho[j] * dot(g, rkj);  // Eq. 15
+      num += pj * w;
+      numMag += (pScale[j] + std::abs(rho[j] * dot(g, rkj))) * w;
+      den += w;
+      out.maxMu = std::max(out.maxMu, mu(k, j));
+    }
+    const std::uint64_t id = ps.id[k];
+    out.drho[id] = rho[k] * dr;
+    out.drhoMag[id] = rho[k] * drMag;
+    out.a[id] = {0, 0, 0};
+    out.aMag[id] = 0;
+    if (s.boundary == BoundaryType::modifiedDBC && den > 0) {
+      pb[k] = s.beta * num / den + (1 - s.beta) * p[k];  // Eq. 13, 14
+      pScale[k] = s.beta * numMag / den + (1 - s.beta) * pScale[k];
+    }
+    out.pMag[id] = pScale[k];
+    out.p[id] = pb[k];
+  }
+  // Fluid particles: Eq. 11, Eq. 12 with the chosen viscosity, density diffusion.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!fluid[i]) continue;
+    V3 a = g;
+    double aMag = norm(g), dr = 0, drMag = 0, dd = 0, ddMag = 0;
+    const double ci2 = gam * (B + p[i]) / rho[i];  // dp/drho, Fourtakas
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const V3 rij = sub(r[i], r[j]), uij = sub(v[i], v[j]), gW = K.grad(rij);
+      const double r2 = dot(rij, rij);
+      if (r2 >= 4 * h * h) continue;
+      const double t = Vol[j] * dot(uij, gW);  // Eq. 11
+      dr += t;
+      drMag += std::abs(t);
+      V3 term{0, 0, 0};
+      const double Pij = pb[i] / (rho[i] * rho[i]) + pb[j] / (rho[j] * rho[j]);
+      for (int d = 0; d < 3; ++d) term[d] -= m[j] * Pij * gW[d];  // Eq. 12, pressure
+      aMag += m[j] * (pScale[i] / (rho[i] * rho[i]) + pScale[j] / (rho[j] * rho[j])) * norm(gW);
+      if (s.viscosity == ViscosityType::laminar) {
+        // Eq. 12, Lo & Shao: 4 nu0 m_j (r_ij . grad_i W_ij) u_ij / ((rho_i + rho_j)(r^2 + psi^2)).
+        const double c = 4 * s.nu0 * m[j] * dot(rij, gW) / ((rho[i] + rho[j]) * (r2 + eta2));
+        for (int d = 0; d < 3; ++d) term[d] += c * uij[d];
+      } else {
+        // Monaghan: Pi_ij = -alpha c0 h mu_ij / rho_bar for u_ij . r_ij < 0; a_i -= m_j Pi_ij grad_i W_ij.
+        const double ur = dot(uij, rij);
+        const double Pi = ur < 0 ? -s.alpha * s.c0 * h * (ur / (r2 + eta2)) / (0.5 * (rho[i] + rho[j])) : 0;
+        for (int d = 0; d < 3; ++d) term[d] -= m[j] * Pi * gW[d];
+      }
+      for (int d = 0; d < 3; ++d) a[d] += term[d];
+      aMag += norm(term);  // viscosity included
+      if (s.densityDiffusion != DensityDiffusionType::none && fluid[j]) {
+        // Molteni-Colagrossi: 2 delta h c0 (rho_j - rho_i) (r_ji . grad_i W_ij) V_j / (r^2 + eta^2);
+        // Fourtakas: rho_j - rho_i - rho^H_ji, rho^H_ji = rho0 g . (r_j - r_i) / c_i^2.
+        double drho = rho[j] - rho[i];
+        if (s.densityDiffusion == DensityDiffusionType::Fourtakas)
+          drho -= rho0 * dot(g, sub(r[j], r[i])) / ci2;
+        const double td = 2 * s.delta * h * s.c0 * drho * dot(sub(r[j], r[i]), gW) * Vol[j] / (r2 + eta2);
+        dd += td;
+        ddMag += std::abs(td);
+      }
+      out.maxMu = std::max(out.maxMu, mu(i, j));
+    }
+    const std::uint64_t id = ps.id[i];
+    out.a[id] = a;
+    out.aMag[id] = aMag;
+    out.drho[id] = rho[i] * dr + dd;
+    out.drhoMag[id] = rho[i] * drMag + ddMag;
+    out.p[id] = p[i];
+    out.pMag[id] = pScale[i];
+    out.maxAccel2 = std::max(out.maxAccel2, dot(a, a));
+  }
+  return out;
+}
+
+std::string comboName(const Combo& c) {
+  SchemeSettings s = settingsFor(c);
+  std::string n = s.combinationName() + ' ' + toName(c.bnd);
+  std::replace(n.begin(), n.end(), ' ', '_');
+  return n;
+}
+
+using ComboTuple =
+    std::tuple<int, KernelType, ViscosityType, DensityDiffusionType, BoundaryType, PairPrecision>;
+Combo toCombo(const ComboTuple& t) {
+  return {std::get<0>(t), std::get<1>(t), std::get<2>(t), std::get<3>(t), std::get<4>(t), std::get<5>(t)};
+}
+
+class InteractionsCrossCheck : public ::testing::TestWithParam<ComboTuple> {};
+
+}  // namespace
+
+// Relative tolerance against the sum of |terms| of each result: 1e-10 in double (round-off of
+// ~100 terms, the 4-Newton-step square root), 1e-4 in single (float pair terms).
+TEST_P(InteractionsCrossCheck, MatchesBruteForce) {
+  const ScopedThreads oneThread(1);
+  const Combo c = toCombo(GetParam());
+  const SchemeSettings s = settingsFor(c);
+  ParticleStore ps = perturbedBlock(c.dim, s.dx, 42u + unsigned(c.dim));
+  const RefResult ref = reference(ps, s);  // before the scheme re-sorts the store
+  const double tol = c.prec == PairPrecision::double_ ? 1e-10 : 1e-4;
+
+  auto scheme = Scheme::create(s);
+  const ForceStats st = scheme->evaluateForces(ps);
+  const Rates& rt = scheme->rates();
+  ASSERT_EQ(rt.ax.size(), ps.size());
+  ASSERT_EQ(ref.a.size(), ps.size());
+  int checked = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const std::uint64_t id = ps.id[i];
+    const V3 a = {rt.ax[i], rt.ay[i], rt.az[i]};
+    const V3& ra = ref.a.at(id);
+    EXPECT_LE(norm(sub(a, ra)), tol * ref.aMag.at(id)) << "a of id " << id << " type " << int(ps.type[i]);
+    EXPECT_LE(std::abs(rt.drho[i] - ref.drho.at(id)), tol * ref.drhoMag.at(id) + 1e-300)
+        << "drho of id " << id << " type " << int(ps.type[i]) << ": " << rt.drho[i] << " vs "
+        << ref.drho.at(id);
+    EXPECT_LE(std::abs(ps.p[i] - ref.p.at(id)), tol * ref.pMag.at(id) + 1e-300)
+        << "p of id " << id << " type " << int(ps.type[i]);
+    if (c.dim == 2) {
+      EXPECT_EQ(rt.ay[i], 0.0);
+    }
+    ++checked;
+    if (::testing::Test::HasFailure()) break;  // one particle's report is enough
+  }
+  EXPECT_EQ(checked, int(ps.size()));
+  EXPECT_NEAR(st.maxAccel2, ref.maxAccel2, tol * ref.maxAccel2);
+  EXPECT_NEAR(st.maxMu, ref.maxMu, tol * ref.maxMu);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Interactions, InteractionsCrossCheck,
+    ::testing::Combine(::testing::Values(2, 3),
+                       ::testing::Values(KernelType::WendlandC2, KernelType::cubicSpline),
+                       ::testing::Values(ViscosityType::laminar, ViscosityType::artificial),
+                       ::testing::Values(DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi,
+                                         DensityDiffusionType::Fourtakas),
+                       ::testing::Values(BoundaryType::modifiedDBC, BoundaryType::DBC),
+                       ::testing::Values(PairPrecision::double_, PairPrecision::single)),
+    [](const ::testing::TestParamInfo<ComboTuple>& info) { return comboName(toCombo(info.param)); });
+
+// The brute force sees the terms it is meant to check (the cross-check is not vacuous): the
+// fluid block has wall neighbours, walls with and without fluid in reach, and switching each
+// model changes the result, on the cross-check's own scales, by more than 10x the single
+// precision tolerance (so both precisions would see a wrong term; double by 10^7 and more).
+TEST(InteractionsReference, TermsAreSignificant) {
+  const Combo base{3,
+                   KernelType::WendlandC2,
+                   ViscosityType::laminar,
+                   DensityDiffusionType::none,
+                   BoundaryType::DBC,
+                   PairPrecision::double_};
+  const SchemeSettings s = settingsFor(base);
+  const ParticleStore ps = perturbedBlock(3, s.dx, 45u);
+  auto maxRelDiff = [&](const SchemeSettings& s0, const SchemeSettings& s1, bool density) {
+    const RefResult r0 = reference(ps, s0), r1 = reference(ps, s1);
+    double worst = 0;
+    for (const auto& [id, a] : r0.a) {
+      const double d = density ? std::abs(r1.drho.at(id) - r0.drho.at(id)) / r0.drhoMag.at(id)
+                               : norm(sub(r1.a.at(id), a)) / r0.aMag.at(id);
+      if (std::isfinite(d)) worst = std::max(worst, d);
+    }
+    return worst;
+  };
+  SchemeSettings mdbc = s, art = s, inviscid = s, mc = s, fo = s;
+  mdbc.boundary = BoundaryType::modifiedDBC;
+  art.viscosity = ViscosityType::artificial;
+  inviscid.nu0 = 0;
+  mc.densityDiffusion = DensityDiffusionType::MolteniColagrossi;
+  fo.densityDiffusion = DensityDiffusionType::Fourtakas;
+  EXPECT_GT(maxRelDiff(s, mdbc, false), 1e-3) << "modified DBC pressure (Eq. 13-15)";
+  EXPECT_GT(maxRelDiff(s, art, false), 1e-3) << "artificial viscosity";
+  EXPECT_GT(maxRelDiff(s, inviscid, false), 1e-3) << "laminar viscosity (Eq. 12)";
+  EXPECT_GT(maxRelDiff(s, mc, true), 1e-3) << "Molteni-Colagrossi diffusion";
+  // Fourtakas differs from Molteni-Colagrossi by the hydrostatic part only (small by nature).
+  EXPECT_GT(maxRelDiff(mc, fo, true), 1e-4) << "Fourtakas hydrostatic part";
+}
+
+// A pair of fluid particles, no gravity: m_i a_i + m_j a_j = 0 (Eq. 12 is antisymmetric) to round-off.
+TEST(InteractionsConservation, PairConservesMomentum) {
+  const ScopedThreads oneThread(1);
+  for (int dim : {2, 3})
+    for (auto visc : {ViscosityType::laminar, ViscosityType::artificial})
+      for (auto prec : {PairPrecision::double_, PairPrecision::single})
+        for (double sep : {0.4, 1.0, 1.9}) {  // in h; the pair may straddle a cell face
+          SchemeSettings s = settingsFor({dim, KernelType::WendlandC2, visc, DensityDiffusionType::none,
+                                          BoundaryType::modifiedDBC, prec});
+          s.gravity = {0, 0, 0};
+          const double h = s.h();
+          ParticleStore ps;
+          const V3 d = dim == 3 ? V3{0.6, 0.48, -0.64} : V3{0.8, 0, -0.6};  // unit vector
+          ps.push_back(0.013, 0, 0.021, 0.4, dim == 3 ? -0.2 : 0, -0.3, 1003, 0, 0.11, 1, ParticleType::fluid,
+                       0);
+          ps.push_back(0.013 + sep * h * d[0], sep * h * d[1], 0.021 + sep * h * d[2], -0.5,
+                       dim == 3 ? 0.1 : 0, 0.2, 998, 0, 0.07, 2, ParticleType::fluid, 0);
+          auto scheme = Scheme::create(s);
+          scheme->evaluateForces(ps);
+          const Rates& rt = scheme->rates();
+          V3 mom{0, 0, 0}, mag{0, 0, 0};
+          for (std::size_t i = 0; i < 2; ++i) {
+            const V3 a = {rt.ax[i], rt.ay[i], rt.az[i]};
+            for (int k = 0; k < 3; ++k) {
+              mom[k] += ps.mass[i] * a[k];
+              mag[k] += std::abs(ps.mass[i] * a[k]);
+            }
+          }
+          ASSERT_GT(norm(mag), 0.0);
+          const double tol = prec == PairPrecision::double_ ? 1e-13 : 1e-6;
+          EXPECT_LE(norm(mom), tol * norm(mag))
+              << dim << "D " << toName(visc) << ' ' << toName(prec) << " separation " << sep << " h";
+        }
+}
+
+// A cloud of fluid particles, no gravity, no walls: sum_i m_i a_i = 0 to round-off.
+TEST(InteractionsConservation, CloudConservesMomentum) {
+  const ScopedThreads oneThread(1);
+  for (int dim : {2, 3})
+    for (auto visc : {ViscosityType::laminar, ViscosityType::artificial}) {
+      SchemeSettings s = settingsFor({dim, KernelType::cubicSpline, visc, DensityDiffusionType::Fourtakas,
+                                      BoundaryType::modifiedDBC, PairPrecision::double_});
+      s.gravity = {0, 0, 0};
+      ParticleStore all = perturbedBlock(dim, s.dx, 7u), ps;
+      for (std::size_t i = 0; i < all.size(); ++i)
+        if (all.type[i] == 0) ps.append(all, i, i + 1);
+      auto scheme = Scheme::create(s);
+      scheme->evaluateForces(ps);
+      const Rates& rt = scheme->rates();
+      V3 mom{0, 0, 0};
+      double mag = 0;
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        const V3 ma = {ps.mass[i] * rt.ax[i], ps.mass[i] * rt.ay[i], ps.mass[i] * rt.az[i]};
+        for (int k = 0; k < 3; ++k) mom[k] += ma[k];
+        mag += norm(ma);
+      }
+      ASSERT_GT(mag, 0.0);
+      EXPECT_LE(norm(mom), 1e-12 * mag) << dim << "D " << toName(visc);
+    }
+}
+
+// Gather form: the result is bitwise the same with 1 and 2 OpenMP threads.
+TEST(InteractionsThreads, BitwiseIdenticalWithOneAndTwoThreads) {
+  const ScopedThreads restore(omp_get_max_threads());
+  for (int dim : {2, 3})
+    for (auto prec : {PairPrecision::single, PairPrecision::double_}) {
+      SchemeSettings s = settingsFor({dim, KernelType::WendlandC2, ViscosityType::artificial,
+                                      DensityDiffusionType::Fourtakas, BoundaryType::modifiedDBC, prec});
+      // A bigger block: many cells, so that both threads get work.
+      ParticleStore ps;
+      for (unsigned b = 0; b < (dim == 2 ? 12u : 4u); ++b) {
+        ParticleStore blk = perturbedBlock(dim, s.dx, 100u + b);
+        for (std::size_t i = 0; i < blk.size(); ++i) {
+          blk.x[i] += 0.3 * b;
+          blk.id[i] += 100000 * b;
+        }
+        ps.append(blk);
+      }
+      auto scheme = Scheme::create(s);
+      omp_set_num_threads(1);
+      const ForceStats st1 = scheme->evaluateForces(ps);
+      const Rates r1 = scheme->rates();
+      const std::vector<real> p1 = ps.p;
+      omp_set_num_threads(2);
+      const ForceStats st2 = scheme->evaluateForces(ps);
+      const Rates& r2 = scheme->rates();
+      EXPECT_EQ(scheme->timings().sorts, 1u);  // same order both times
+      ASSERT_GT(scheme->cellList().occupiedCells().size(), 64u);
+      auto same = [](const std::vector<real>& a, const std::vector<real>& b) {
+        if (a.size() != b.size()) return false;
+        for (std::size_t i = 0; i < a.size(); ++i)
+          if (std::bit_cast<std::uint64_t>(double(a[i])) != std::bit_cast<std::uint64_t>(double(b[i])))
+            return false;
+        return true;
+      };
+      EXPECT_TRUE(same(r1.ax, r2.ax) && same(r1.ay, r2.ay) && same(r1.az, r2.az))
+          << dim << "D " << toName(prec);
+      EXPECT_TRUE(same(r1.drho, r2.drho)) << dim << "D " << toName(prec);
+      EXPECT_TRUE(same(p1, ps.p)) << dim << "D " << toName(prec);
+      EXPECT_EQ(st1.maxAccel2, st2.maxAccel2);
+      EXPECT_EQ(st1.maxMu, st2.maxMu);
+    }
+}
+
+// Every combination the settings can name is built (so the "not built" error cannot arise
+// from valid settings); unknown names give no model; invalid settings are errors naming them.
+TEST(InteractionsCreate, BuiltCombinationsAndErrors) {
+  const auto built = Scheme::builtCombinations();
+  const std::set<std::string> names(built.begin(), built.end());
+  EXPECT_EQ(names.size(), built.size()) << "duplicate combination names";
+  std::size_t expected = 0;
+  for (int dim : {2, 3})
+    for (auto k : {KernelType::WendlandC2, KernelType::cubicSpline})
+      for (auto v : {ViscosityType::laminar, ViscosityType::artificial})
+        for (auto d : {DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi,
+                       DensityDiffusionType::Fourtakas})
+          for (auto p : {PairPrecision::single, PairPrecision::double_}) {
+            SchemeSettings s = settingsFor({dim, k, v, d, BoundaryType::modifiedDBC, p});
+            EXPECT_TRUE(names.count(s.combinationName())) << s.combinationName();
+            EXPECT_NO_THROW(Scheme::create(s));
+            ++expected;
+          }
+  EXPECT_EQ(built.size(), expected);
+  EXPECT_EQ(makeForceModel("4D WendlandC2 laminar none single", PairParams{}), nullptr);
+
+  auto message = [](const SchemeSettings& s) {
+    try {
+      Scheme::create(s);
+    } catch (const FatalError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  SchemeSettings s =
+      settingsFor({3, KernelType::WendlandC2, ViscosityType::laminar, DensityDiffusionType::none,
+                   BoundaryType::modifiedDBC, PairPrecision::single});
+  SchemeSettings bad = s;
+  bad.dimension = 4;
+  EXPECT_NE(message(bad).find("dimension"), std::string::npos) << message(bad);
+  bad = s;
+  bad.c0 = 0;
+  EXPECT_NE(message(bad).find("c0"), std::string::npos) << message(bad);
+  bad = s;
+  bad.dx = -1;
+  EXPECT_NE(message(bad).find("dx"), std::string::npos) << message(bad);
+}
