@@ -76,7 +76,8 @@ void domainBox(const Dictionary* setupDict, const ParticleStore& ps, Vec3& min, 
   max.z() += ext.z();
 }
 
-CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperties, const PhysicalProperties& phys) {
+CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperties,
+                          const PhysicalProperties& phys) {
   CaseBuildResult r;
   LatticeContext ctx;
   ctx.dx = setup.getScalar("dx");
@@ -93,12 +94,14 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
   const Dictionary& geometry = setup.subDict("geometry");
   PointSet set(ctx.dx);
   std::vector<std::string> entryRoles;
+  std::vector<double> volumeFactor;  // per entry, boundary particles' volume in dx^dim
   std::vector<std::string> names = geometry.keys();
   for (std::size_t e = 0; e < names.size(); ++e) {
     const Dictionary& d = geometry.subDict(names[e]);
     const std::string role = d.getChoice("role", roles);
     auto shape = Shape::create(d, ctx);
     entryRoles.push_back(role);
+    volumeFactor.push_back(role == "fluid" ? 1.0 : shape->boundaryVolumeFactor());
     if (role == "cut") {
       set.removeInside([&](const Vec3& p) { return shape->inside(p); });
       continue;
@@ -106,7 +109,8 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
     const auto pts = role == "fluid"  ? shape->fluidPoints()
                      : role == "wall" ? shape->containerWallPoints()
                                       : shape->solidBodyPoints();
-    if (pts.empty()) d.error("role", "the entry '" + names[e] + "' makes no particles at dx = " + std::to_string(ctx.dx));
+    if (pts.empty())
+      d.error("role", "the entry '" + names[e] + "' makes no particles at dx = " + std::to_string(ctx.dx));
     if (role == "structure")  // fluid of earlier entries inside a structure is removed
       set.removeInside([&](const Vec3& p) { return shape->inside(p); });
     for (const auto& p : pts) set.add(p, static_cast<int>(e));
@@ -142,7 +146,8 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
     const double level = tops.levelAbove(it.p, type == ParticleType::fluid ? 0.0 : r.h * 2);
     const double rho = std::isnan(level) ? phys.rho0 : hydrostaticDensity(tait, level - it.p.z());
     const double p = tait.B() * (std::pow(rho / phys.rho0, tait.gamma) - 1);
-    ps.push_back(it.p.x(), it.p.y(), it.p.z(), 0, 0, 0, rho, p, mass, nextId++, type,
+    const double m = mass * volumeFactor[static_cast<std::size_t>(it.entry)];
+    ps.push_back(it.p.x(), it.p.y(), it.p.z(), 0, 0, 0, rho, p, m, nextId++, type,
                  static_cast<std::uint16_t>(it.entry));
     r.groups[static_cast<std::size_t>(it.entry)].count++;
   }

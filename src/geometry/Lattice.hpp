@@ -13,7 +13,7 @@ std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, in
 
 struct WallLayout {
   int layers = 2;              // number of boundary layers
-  double layerSpacing = 0.5;   // normal distance between layers, in units of dx
+  double layerSpacing = 1.0;   // normal distance between layers, in units of dx
   bool stagger = true;         // odd layers shifted by dx/2 along the face
   // Faces without wall, index 0..5 = xMin xMax yMin yMax zMin zMax (2D ignores y faces).
   std::array<bool, 6> open{};

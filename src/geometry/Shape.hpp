@@ -28,6 +28,10 @@ class Shape {
   virtual std::vector<Vec3> containerWallPoints() const = 0;
   // A solid body with fluid outside (a structure): layers inside its surface.
   virtual std::vector<Vec3> solidBodyPoints() const = 0;
+  // Volume of one boundary particle in units of dx^dim: the layers' normal spacing (in dx),
+  // so that layers closer than dx carry proportionally less mass (V = m / rho stays the
+  // volume each particle stands for).
+  virtual double boundaryVolumeFactor() const { return 1.0; }
 
   static std::unique_ptr<Shape> create(const Dictionary& d, const LatticeContext& ctx);
 };

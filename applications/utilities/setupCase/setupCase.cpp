@@ -7,6 +7,7 @@
 #include "geometry/CaseBuilder.hpp"
 #include "io/CaseDirectory.hpp"
 #include "io/ParticleFile.hpp"
+#include "io/RunState.hpp"
 #include "io/TimeFolderWriter.hpp"
 
 using namespace sph;
@@ -41,7 +42,11 @@ int main(int argc, char** argv) {
       std::cout << "dry run: nothing written\n";
       return 0;
     }
-    writeTimeFolder(cd.timePath("0"), ps);
+    RunState state;  // what the solver derives c0 and the domain from
+    state.Hmax = r.Hmax;
+    state.domainMin = r.domainMin;
+    state.domainMax = r.domainMax;
+    writeTimeFolder(cd.timePath("0"), ps, {{runStateFile, runStateText(state, "0")}});
     writeTemporalXdmf(cd.root());
     std::cout << "wrote " << (cd.timePath("0") / "particles.h5").string() << "\n";
     return 0;

@@ -12,6 +12,7 @@ class BoxShape : public Shape {
   std::vector<Vec3> fluidPoints() const override;
   std::vector<Vec3> containerWallPoints() const override;
   std::vector<Vec3> solidBodyPoints() const override;
+  double boundaryVolumeFactor() const override { return ctx_.wallLayout.layerSpacing; }
 
  private:
   Vec3 min_, max_;

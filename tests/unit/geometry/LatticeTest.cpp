@@ -63,6 +63,7 @@ TEST(Lattice, FluidBoxCountMatchesVolume3DNonMultiple) {
 TEST(Lattice, WallLayersCountAndSpacing2D) {
   const double dx = 0.1;
   WallLayout w;  // two staggered layers, dx/2 apart
+  w.layerSpacing = 0.5;
   w.open[5] = true;
   auto pts = boxWallLattice({0, 0, 0}, {1, 0, 1}, dx, 2, w);
   // Layer 0 at dx/2 outside: bottom 12 points (x = -0.05..1.05), sides 11 each above it.
@@ -70,9 +71,12 @@ TEST(Lattice, WallLayersCountAndSpacing2D) {
   std::size_t layer0 = 0, layer1 = 0;
   for (const auto& p : pts) {
     const double dOut = std::max({-p.x(), p.x() - 1, -p.z()});
-    if (std::abs(dOut - 0.05) < 1e-9) ++layer0;
-    else if (std::abs(dOut - 0.1) < 1e-9) ++layer1;
-    else ADD_FAILURE() << "point off the layers at " << p.transpose();
+    if (std::abs(dOut - 0.05) < 1e-9)
+      ++layer0;
+    else if (std::abs(dOut - 0.1) < 1e-9)
+      ++layer1;
+    else
+      ADD_FAILURE() << "point off the layers at " << p.transpose();
   }
   EXPECT_EQ(layer0, 12u + 2 * 10u);
   EXPECT_EQ(layer1, 13u + 2 * 11u);
@@ -83,6 +87,47 @@ TEST(Lattice, WallLayersCountAndSpacing2D) {
   EXPECT_NEAR(dmin, dx / std::sqrt(2.0), 1e-9);
 }
 
+TEST(Lattice, DefaultWallLayersAreDxApartAndStaggered2D) {
+  const double dx = 0.1;
+  WallLayout w;  // the default: two layers dx apart, the second shifted by dx/2 along the wall
+  w.open[5] = true;
+  auto pts = boxWallLattice({0, 0, 0}, {1, 0, 1}, dx, 2, w);
+  std::size_t layer0 = 0, layer1 = 0;
+  for (const auto& p : pts) {
+    const double dOut = std::max({-p.x(), p.x() - 1, -p.z()});
+    if (std::abs(dOut - 0.05) < 1e-9) {
+      ++layer0;
+    } else if (std::abs(dOut - 0.15) < 1e-9) {
+      ++layer1;
+      // Staggered: on the bottom, x = 0, ±0.1, ... (the fluid columns are at 0.05 + k dx).
+      if (p.z() < -0.1) {
+        EXPECT_NEAR(std::remainder(p.x(), dx), 0.0, 1e-9) << p.transpose();
+      }
+    } else {
+      ADD_FAILURE() << "point off the layers at " << p.transpose();
+    }
+  }
+  EXPECT_EQ(layer0, 12u + 2 * 10u);
+  EXPECT_EQ(layer1, 15u + 2 * 11u);  // bottom x = -0.2..1.2 (grown by 1.5 dx), sides z = 0..1
+}
+
+TEST(CaseBuilder, BoundaryMassIsDensityTimesTheVolumeEachParticleStandsFor) {
+  // Layers dx/2 apart: each boundary particle stands for dx·dx/2 (2D), so m = rho0 dx² / 2.
+  const std::string setup = R"(
+dimension 2; dx 0.1;
+geometry {
+  tank  { type box; role wall; min (0 0 0); max (1 0 1); open (zMax); layerSpacing 0.5; }
+  water { type box; role fluid; min (0 0 0); max (1 0 0.5); }
+}
+)";
+  CaseBuildResult r = build(setup);
+  const ParticleStore& ps = r.particles;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double expected = ps.type[i] == 0 ? 1000 * 0.01 : 1000 * 0.01 * 0.5;
+    ASSERT_NEAR(ps.mass[i], expected, 1e-9) << "particle " << ps.id[i];
+  }
+}
+
 TEST(Lattice, ClosedBox3DHasNoDuplicatesAndCoversCorners) {
   const double dx = 0.1;
   WallLayout w;
@@ -91,7 +136,8 @@ TEST(Lattice, ClosedBox3DHasNoDuplicatesAndCoversCorners) {
   // A single layer at dx/2 outside: the surface of a 7×7×7 lattice cube = 7³ − 5³ points.
   EXPECT_EQ(pts.size(), 343u - 125u);
   std::set<std::tuple<long, long, long>> keys;
-  for (const auto& p : pts) keys.insert({std::lround(p.x() * 1e6), std::lround(p.y() * 1e6), std::lround(p.z() * 1e6)});
+  for (const auto& p : pts)
+    keys.insert({std::lround(p.x() * 1e6), std::lround(p.y() * 1e6), std::lround(p.z() * 1e6)});
   EXPECT_EQ(keys.size(), pts.size());
 }
 
@@ -107,12 +153,13 @@ TEST(CaseBuilder, DamBreakGroupsIdsAndSpacing) {
   for (std::size_t i = 0; i < ps.size(); ++i) {
     (ps.type[i] == 0 ? fluid : wall).emplace_back(ps.x[i], ps.y[i], ps.z[i]);
     EXPECT_EQ(ps.group[i], ps.type[i] == 0 ? 1 : 0);
-    EXPECT_DOUBLE_EQ(ps.mass[i], 1000 * 0.05 * 0.05);
+    // Boundary layers dx/2 apart here: each wall particle stands for half a fluid particle's area.
+    EXPECT_DOUBLE_EQ(ps.mass[i], 1000 * 0.05 * 0.05 * (ps.type[i] == 0 ? 1.0 : 0.5));
   }
   EXPECT_GE(minDistance(fluid, wall), 0.05 / 2);
   EXPECT_NEAR(minDistance(fluid, wall), 0.05, 1e-12);
   // Total fluid mass equals rho0 times the column's area, within one particle's worth.
-  EXPECT_NEAR(96 * ps.mass[0], 1000 * 0.4 * 0.6, ps.mass[0]);
+  EXPECT_NEAR(96 * 1000 * 0.05 * 0.05, 1000 * 0.4 * 0.6, 1000 * 0.05 * 0.05);
 }
 
 TEST(CaseBuilder, HydrostaticInitialDensityIsTaitConsistent) {

@@ -1,0 +1,232 @@
+#include "SolverRun.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "StopSignal.hpp"
+#include "core/Dictionary.hpp"
+#include "core/Error.hpp"
+#include "core/PhysicalProperties.hpp"
+#include "core/Progress.hpp"
+#include "core/TimeControl.hpp"
+#include "functionObjects/FunctionObject.hpp"
+#include "geometry/CaseBuilder.hpp"
+#include "io/CaseDirectory.hpp"
+#include "io/ParticleFile.hpp"
+#include "io/RunState.hpp"
+#include "io/TimeFolderWriter.hpp"
+#include "sph/ReadSchemeSettings.hpp"
+#include "sph/Scheme.hpp"
+
+namespace sph {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The time folder the run starts from: the latest, or controlDict's startTime.
+TimeEntry startFolder(const CaseDirectory& cd, const TimeControl& tc) {
+  const auto times = cd.times();
+  if (times.empty())
+    throw FatalError("No time folder with particles.h5 in case '" + cd.root().string() +
+                     "': run setupCase first");
+  if (tc.startFromLatest()) return times.back();
+  std::vector<std::string> names;
+  for (const auto& t : times) {
+    if (std::abs(t.value - tc.startTime()) <= 1e-9 * std::max(1.0, std::abs(t.value))) return t;
+    names.push_back(t.name);
+  }
+  throw FatalError("startTime " + tc.timeName(tc.startTime()) +
+                   " of system/controlDict has no time folder; valid: " + joinNames(names));
+}
+
+// A run state for a folder written without one (the tallest column from the fluid's extent).
+RunState fallbackState(const ParticleStore& ps, const Dictionary* setupDict) {
+  RunState s;
+  s.time = ps.time;
+  s.timeIndex = ps.timeIndex;
+  double zlo = INFINITY, zhi = -INFINITY;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.type[i] == 0) {
+      zlo = std::min(zlo, ps.z[i]);
+      zhi = std::max(zhi, ps.z[i]);
+    }
+  s.Hmax = zhi >= zlo ? zhi - zlo + ps.dx : 0;
+  domainBox(setupDict, ps, s.domainMin, s.domainMax);
+  return s;
+}
+
+void printScheme(const SchemeSettings& s, std::size_t n, std::size_t nFluid) {
+  std::cout << "Scheme: " << s.combinationName() << ", " << toName(s.boundary) << " walls";
+  if (s.boundary == BoundaryType::modifiedDBC) std::cout << " (beta " << s.beta << ")";
+  std::cout << ", " << toName(s.integrator) << " integration (CFL " << s.cflNumber << ")\n";
+  std::cout << "  dx = " << s.dx << " m, h = " << s.h() << " m, c0 = " << s.c0 << " m/s, rho0 = " << s.rho0
+            << " kg/m3, nu = " << s.nu0 << " m2/s";
+  if (s.viscosity == ViscosityType::artificial) std::cout << ", alpha = " << s.alpha;
+  if (s.densityDiffusion != DensityDiffusionType::none) std::cout << ", delta = " << s.delta;
+  std::cout << "\n  " << n << " particles (" << nFluid << " fluid), " << omp_get_max_threads()
+            << " OpenMP threads\n";
+}
+
+void printReport(const SchemeTimings& t, double wall, double output, double functions, std::size_t n,
+                 std::size_t removed) {
+  std::cout << "\nEnd of run: " << t.steps << " steps in " << formatDuration(wall) << " ("
+            << std::setprecision(4) << wall << " s wall), " << n << " particles";
+  if (removed) std::cout << ", " << removed << " fluid particles removed outside the domain";
+  std::cout << "\n";
+  if (t.steps == 0) return;
+  const double perPS = t.particleSteps ? 1e9 * wall / double(t.particleSteps) : 0;
+  std::cout << "  " << std::setprecision(4) << perPS << " ns per particle per step (whole loop; scheme alone "
+            << t.nsPerParticleStep() << " ns), " << t.evaluations << " force evaluations, " << t.sorts
+            << " re-sorts\n";
+  const double other = std::max(0.0, wall - t.total() - output - functions);
+  auto line = [&](const char* what, double s) {
+    std::cout << "  " << std::left << std::setw(18) << what << std::right << std::setw(10)
+              << std::setprecision(4) << s << " s " << std::setw(6) << std::setprecision(3)
+              << (wall > 0 ? 100 * s / wall : 0) << " %\n";
+  };
+  std::cout << "Time per phase:\n";
+  line("neighbour search", t.neighbourSearch);
+  line("forces", t.forces);
+  line("integration", t.integration);
+  line("communication", 0.0);
+  line("function objects", functions);
+  line("output", output);
+  line("other", other);
+}
+
+}  // namespace
+
+int runSolver(const ArgList& args) {
+  const auto tStart = Clock::now();
+  installStopHandlers();
+  const CaseDirectory cd(args.caseDir());
+  const fs::path controlPath = cd.system("controlDict");
+  const Dictionary control = Dictionary::read(controlPath);
+  TimeControl tc(control);
+  if (const std::size_t n = removeStaleTemporaries(cd.root()))
+    std::cout << "Removed " << n << " temporary entries left by an interrupted writer\n";
+
+  const TimeEntry start = startFolder(cd, tc);
+  ParticleStore ps = readParticleFile(cd.timePath(start.name) / "particles.h5");
+  std::optional<Dictionary> setupDict;
+  if (fs::exists(cd.system("setupDict"))) setupDict = Dictionary::read(cd.system("setupDict"));
+  const auto saved = readRunState(cd.timePath(start.name));
+  RunState state = saved ? *saved : fallbackState(ps, setupDict ? &*setupDict : nullptr);
+  double t = saved ? state.time : ps.time;
+  std::cout << (start.value > 0 ? "Restarting" : "Starting") << " from time " << start.name << " (step "
+            << state.timeIndex << ")\n";
+
+  const Dictionary physDict = Dictionary::read(cd.constant("physicalProperties"));
+  const Dictionary sphDict = Dictionary::read(cd.constant("sphProperties"));
+  const PhysicalProperties phys = PhysicalProperties::read(physDict);
+  SchemeSettings s = readSchemeSettings(sphDict, phys, ps.dimension, ps.dx, state.Hmax);
+  s.maxDeltaT = tc.maxDeltaT();
+  for (int d = 0; d < 3; ++d) {
+    s.domainMin[std::size_t(d)] = state.domainMin[d];
+    s.domainMax[std::size_t(d)] = state.domainMax[d];
+  }
+  if (s.dimension == 2) s.domainMin[1] = -1, s.domainMax[1] = 1;
+  ps.h = s.h();
+  const auto scheme = Scheme::create(s);
+  printScheme(s, ps.size(), ps.count(ParticleType::fluid));
+  scheme->initialise(ps);
+
+  FunctionObjectContext ctx{cd.root(), start.name, s.rho0, s.c0, s.gamma, s.h(), s.dimension};
+  std::vector<std::unique_ptr<FunctionObject>> functions;
+  if (!args.found("noFunctionObjects")) functions = FunctionObject::readAll(control, ctx);
+  control.warnUnused(std::cerr);
+  physDict.warnUnused(std::cerr);
+  sphDict.warnUnused(std::cerr);
+
+  tc.setCurrentTime(t);
+  std::int64_t index = state.timeIndex;
+  double dt = state.deltaT > 0 ? state.deltaT : std::min(tc.deltaT0(), scheme->stableDeltaT());
+  std::vector<std::string> written;
+  double outputSeconds = 0, functionSeconds = 0;
+  std::string lastWritten;
+  const auto write = [&](double nextDt) {
+    const auto t0 = Clock::now();
+    const std::string name = tc.timeName(t);
+    state.time = t;
+    state.timeIndex = index;
+    state.deltaT = nextDt;
+    state.removedParticles += 0;
+    ps.time = t;
+    ps.timeIndex = index;
+    writeTimeFolder(cd.timePath(name), ps, {{runStateFile, runStateText(state, name)}});
+    written.push_back(name);
+    for (const std::string& old : tc.toPurge(written)) {
+      fs::remove_all(cd.timePath(old));
+      written.erase(std::find(written.begin(), written.end(), old));
+    }
+    writeTemporalXdmf(cd.root());
+    scheme->invalidateNeighbours();  // the next step sorts as a restart from this folder does
+    lastWritten = name;
+    outputSeconds += since(t0);
+    std::cout << "Writing time = " << name << std::endl;
+  };
+
+  std::cout << "\nStarting time loop: t = " << t << " s to endTime = " << tc.endTime()
+            << " s, initial deltaT = " << dt << " s\n"
+            << std::endl;
+  Progress progress(t, tc.endTime(), 5.0);
+  const auto loopStart = Clock::now();
+  auto lastReRead = loopStart;
+  bool stopped = false;
+  while (tc.running(t)) {
+    if (stopRequested()) {
+      std::cout << stopSignalName() << " received at t = " << t
+                << " s: writing the current state and stopping" << std::endl;
+      if (lastWritten != tc.timeName(t)) write(dt);
+      stopped = true;
+      break;
+    }
+    const double dtStep = tc.clipDeltaT(t, dt);
+    double next = 0;
+    try {
+      next = scheme->step(ps, t, dtStep);
+    } catch (const ParticleBlowUp& e) {
+      std::cout << e.what() << "\nWriting the last good state (t = " << t << " s) and stopping." << std::endl;
+      if (lastWritten != tc.timeName(t)) write(dtStep);
+      throw FatalError(std::string("The run stopped on a blow-up: ") + e.what() +
+                       " Reduce cflNumber or deltaT, or check the case set-up.");
+    }
+    t += dtStep;
+    ++index;
+    if (const std::size_t r = scheme->lastRemoved()) {
+      state.removedParticles += r;
+      std::cout << "Removed " << r << " fluid particles outside the domain at t = " << t << " s (total "
+                << state.removedParticles << ")" << std::endl;
+    }
+    if (!functions.empty()) {
+      const auto t0 = Clock::now();
+      for (auto& f : functions) f->step(ps, t);
+      functionSeconds += since(t0);
+    }
+    if (tc.runTimeModifiable() && since(lastReRead) > 2.0) {
+      lastReRead = Clock::now();
+      if (tc.reReadIfModified(controlPath)) std::cout << "Re-read " << controlPath.string() << std::endl;
+    }
+    dt = next;
+    if (tc.writeDue(t, index, since(loopStart)) || !tc.running(t)) write(dt);
+    progress.update(std::cout, t, long(index), dtStep);
+  }
+  if (!stopped && lastWritten != tc.timeName(t)) write(dt);
+  for (auto& f : functions) f->finish();
+  progress.update(std::cout, t, long(index), dt, true);
+  printReport(scheme->timings(), since(loopStart), outputSeconds, functionSeconds, ps.size(),
+              state.removedParticles);
+  std::cout << "Finished in " << formatDuration(since(tStart)) << (stopped ? " (stopped by signal)" : "")
+            << std::endl;
+  return 0;
+}
+
+}  // namespace sph
