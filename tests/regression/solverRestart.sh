@@ -1,0 +1,31 @@
+#!/bin/bash
+# A run stopped at a written time and restarted with startFrom latestTime matches the
+# uninterrupted run bitwise (symplectic, same thread count).
+. "$(dirname "$0")/common.sh.inc"
+freshCase solverRestart damBreak2D
+setKey system/setupDict dx 0.05
+setKey system/controlDict endTime 0.2
+setKey system/controlDict writeInterval 0.05
+setupCase > log.setupCase
+cp -r . ../restarted
+wcsphSolver > log.wcsphSolver 2>&1 || fail "uninterrupted run failed"
+cd ../restarted
+setKey system/controlDict endTime 0.1
+wcsphSolver > log.first 2>&1 || fail "first part failed"
+setKey system/controlDict endTime 0.2
+wcsphSolver > log.second 2>&1 || fail "restart failed"
+grep -q "Restarting from time 0.1" log.second || fail "the restart did not start from 0.1: $(head -3 log.second)"
+$PY - ../case ../restarted <<'P'
+import sys
+import os
+sys.path.insert(0, os.environ["SPH_SOURCE_DIR"] + "/tests/regression/checks")
+import numpy as np, particles
+a, b = (particles.read(c, "0.2") for c in sys.argv[1:3])
+ia, ib = np.argsort(a["id"]), np.argsort(b["id"])
+for k in ["position", "velocity", "density", "mass", "id", "type"]:
+    if not np.array_equal(a[k][ia], b[k][ib]):
+        d = np.abs(a[k][ia].astype(float) - b[k][ib].astype(float)).max()
+        sys.exit(f"FAIL: {k} differs after the restart (max difference {d:g})")
+print(f"restart matches the uninterrupted run bitwise ({len(ia)} particles)")
+P
+echo "solverRestart: OK"
