@@ -9,3 +9,10 @@ target_link_libraries(sphbasin PUBLIC
   ${HDF5_C_LIBRARIES} ${VTK_LIBRARIES})
 target_include_directories(sphbasin SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 vtk_module_autoinit(TARGETS sphbasin MODULES ${VTK_LIBRARIES})
+
+# The pair loops (the one file that instantiates them): no errno from sqrt, and approximate
+# reciprocal / reciprocal square root with a Newton step in single precision (-mrecip), so
+# the per-pair divide and square root vectorise cheaply. Only this file: NaN checks elsewhere
+# keep IEEE semantics.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sph/BuiltSchemes.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math;-funsafe-math-optimizations;-ffinite-math-only;-mrecip")

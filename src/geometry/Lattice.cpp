@@ -11,6 +11,11 @@ long countAlong(double start, double hi, double dx) {
   return static_cast<long>(std::floor((hi - start) / dx + 1e-9)) + 1;
 }
 
+// Lattice points start + i·dx strictly below hi (a point on the face belongs to the next box).
+long countBelow(double start, double hi, double dx) {
+  return static_cast<long>(std::ceil((hi - start) / dx - 1e-9));
+}
+
 struct Key {
   long a, b, c;
   bool operator==(const Key&) const = default;
@@ -24,9 +29,11 @@ struct KeyHash {
 
 std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension) {
   std::vector<Vec3> pts;
-  const long nx = countAlong(min.x() + dx / 2, max.x(), dx);
-  const long nz = countAlong(min.z() + dx / 2, max.z(), dx);
-  const long ny = dimension == 3 ? countAlong(min.y() + dx / 2, max.y(), dx) : 1;
+  // Centres dx/2 + i·dx inside the box (strictly): each stands for a cell of side dx, so a box
+  // whose side is a whole number of dx holds exactly its volume.
+  const long nx = countBelow(min.x() + dx / 2, max.x(), dx);
+  const long nz = countBelow(min.z() + dx / 2, max.z(), dx);
+  const long ny = dimension == 3 ? countBelow(min.y() + dx / 2, max.y(), dx) : 1;
   if (nx <= 0 || ny <= 0 || nz <= 0) return pts;
   pts.reserve(static_cast<std::size_t>(nx * ny * nz));
   for (long k = 0; k < nz; ++k)

@@ -45,8 +45,8 @@ struct Stage {
 };
 }  // namespace detail
 
-template <int Dim, template <int, class> class Kernel, template <class> class Visc, template <class> class Diff,
-          class T>
+template <int Dim, template <int, class> class Kernel, template <class> class Visc,
+          template <class> class Diff, class T>
 class Interactions final : public ForceModel {
  public:
   static constexpr int kLanes = int(64 / sizeof(T));  // one AVX-512 register
@@ -99,36 +99,70 @@ class Interactions final : public ForceModel {
     const real *m = ps.mass.data(), *p = ps.p.data();
     const std::uint8_t* type = ps.type.data();
     int n = 0;
-    cells.forEachRange(cell, [&](std::uint32_t b, std::uint32_t e) {
-      for (std::uint32_t j = b; j < e; ++j) {
-        const double dx = px[j] - c[0], dz = pz[j] - c[2];
-        const double ex = std::max(0.0, std::abs(dx) - hb), ez = std::max(0.0, std::abs(dz) - hb);
-        double d2 = ex * ex + ez * ez;
-        double dy = 0;
-        if constexpr (Dim == 3) {
-          dy = py[j] - c[1];
-          const double ey = std::max(0.0, std::abs(dy) - hb);
-          d2 += ey * ey;
+    if constexpr (!FluidOnly) {
+      // Fluid pass: every candidate of the ranges, unfiltered, so the copy vectorises (the
+      // pair terms of those beyond 2h vanish: the kernel is clamped to 0 there).
+      cells.forEachRange(cell, [&](std::uint32_t b, std::uint32_t e) {
+        const int len = int(e - b);
+        T* __restrict sx = s.x.data() + n, * __restrict sy = s.y.data() + n, * __restrict sz = s.z.data() + n;
+        T* __restrict svx = s.vx.data() + n, * __restrict svy = s.vy.data() + n, * __restrict svz = s.vz.data() + n;
+        T* __restrict srho = s.rho.data() + n, * __restrict sm = s.m.data() + n, * __restrict sV = s.V.data() + n;
+        T* __restrict sP = s.P.data() + n, * __restrict sfl = s.fl.data() + n;
+        const real* __restrict V = V_.data() + b, * __restrict P = P_.data() + b;
+        const double* __restrict qx = px + b, * __restrict qy = py + b, * __restrict qz = pz + b;
+        const real* __restrict ux = vx + b, * __restrict uy = vy + b, * __restrict uz = vz + b;
+        const real* __restrict qrho = rho + b, * __restrict qm = m + b;
+        const std::uint8_t* __restrict qt = type + b;
+#pragma omp simd
+        for (int k = 0; k < len; ++k) {
+          sx[k] = T(qx[k] - c[0]);
+          sz[k] = T(qz[k] - c[2]);
+          svx[k] = T(ux[k]);
+          svz[k] = T(uz[k]);
+          if constexpr (Dim == 3) {
+            sy[k] = T(qy[k] - c[1]);
+            svy[k] = T(uy[k]);
+          }
+          srho[k] = T(qrho[k]);
+          sm[k] = T(qm[k]);
+          sV[k] = T(V[k]);
+          sP[k] = T(P[k]);
+          sfl[k] = qt[k] == 0 ? T(1) : T(0);
         }
-        const bool fluid = type[j] == 0;
-        const bool keep = d2 <= sup2 && (!FluidOnly || fluid);
-        s.x[n] = T(dx);
-        s.z[n] = T(dz);
-        s.vx[n] = T(vx[j]);
-        s.vz[n] = T(vz[j]);
-        if constexpr (Dim == 3) {
-          s.y[n] = T(dy);
-          s.vy[n] = T(vy[j]);
+        n += len;
+      });
+    } else {
+      cells.forEachRange(cell, [&](std::uint32_t b, std::uint32_t e) {
+        for (std::uint32_t j = b; j < e; ++j) {
+          const double dx = px[j] - c[0], dz = pz[j] - c[2];
+          const double ex = std::max(0.0, std::abs(dx) - hb), ez = std::max(0.0, std::abs(dz) - hb);
+          double d2 = ex * ex + ez * ez;
+          double dy = 0;
+          if constexpr (Dim == 3) {
+            dy = py[j] - c[1];
+            const double ey = std::max(0.0, std::abs(dy) - hb);
+            d2 += ey * ey;
+          }
+          const bool fluid = type[j] == 0;
+          const bool keep = d2 <= sup2 && (!FluidOnly || fluid);
+          s.x[n] = T(dx);
+          s.z[n] = T(dz);
+          s.vx[n] = T(vx[j]);
+          s.vz[n] = T(vz[j]);
+          if constexpr (Dim == 3) {
+            s.y[n] = T(dy);
+            s.vy[n] = T(vy[j]);
+          }
+          s.rho[n] = T(rho[j]);
+          s.m[n] = T(m[j]);
+          s.V[n] = T(V_[j]);
+          s.P[n] = T(P_[j]);
+          s.p[n] = T(p[j]);
+          s.fl[n] = fluid ? T(1) : T(0);
+          n += keep ? 1 : 0;
         }
-        s.rho[n] = T(rho[j]);
-        s.m[n] = T(m[j]);
-        s.V[n] = T(V_[j]);
-        s.P[n] = T(P_[j]);
-        s.p[n] = T(p[j]);
-        s.fl[n] = fluid ? T(1) : T(0);
-        n += keep ? 1 : 0;
-      }
-    });
+      });
+    }
     // Pad to whole vectors with dummies beyond the support (all their terms vanish).
     const T far = T(1e6 * prm_.h);
     const int nPad = (n + kLanes - 1) / kLanes * kLanes;
@@ -170,9 +204,9 @@ class Interactions final : public ForceModel {
         if (!any) continue;
         const auto c = cells.centre(cell);
         const int n = stage<true>(ps, cells, cell, s, c);
-        const T *__restrict sx = s.x.data(), *__restrict sy = s.y.data(), *__restrict sz = s.z.data();
-        const T *__restrict svx = s.vx.data(), *__restrict svy = s.vy.data(), *__restrict svz = s.vz.data();
-        const T *__restrict srho = s.rho.data(), *__restrict sV = s.V.data(), *__restrict sp = s.p.data();
+        const T* __restrict sx = s.x.data(), * __restrict sy = s.y.data(), * __restrict sz = s.z.data();
+        const T* __restrict svx = s.vx.data(), * __restrict svy = s.vy.data(), * __restrict svz = s.vz.data();
+        const T* __restrict srho = s.rho.data(), * __restrict sV = s.V.data(), * __restrict sp = s.p.data();
         for (std::uint32_t i = b; i < e; ++i) {
           if (type[i] == 0) continue;
           const T xi = T(px[i] - c[0]), yi = T(py[i] - c[1]), zi = T(pz[i] - c[2]);
@@ -252,10 +286,10 @@ class Interactions final : public ForceModel {
         if (!any) continue;
         const auto c = cells.centre(cell);
         const int n = stage<false>(ps, cells, cell, s, c);
-        const T *__restrict sx = s.x.data(), *__restrict sy = s.y.data(), *__restrict sz = s.z.data();
-        const T *__restrict svx = s.vx.data(), *__restrict svy = s.vy.data(), *__restrict svz = s.vz.data();
-        const T *__restrict srho = s.rho.data(), *__restrict sV = s.V.data(), *__restrict sP = s.P.data();
-        const T *__restrict sm = s.m.data(), *__restrict sfl = s.fl.data();
+        const T* __restrict sx = s.x.data(), * __restrict sy = s.y.data(), * __restrict sz = s.z.data();
+        const T* __restrict svx = s.vx.data(), * __restrict svy = s.vy.data(), * __restrict svz = s.vz.data();
+        const T* __restrict srho = s.rho.data(), * __restrict sV = s.V.data(), * __restrict sP = s.P.data();
+        const T* __restrict sm = s.m.data(), * __restrict sfl = s.fl.data();
         for (std::uint32_t i = b; i < e; ++i) {
           if (type[i] != 0) continue;
           const T xi = T(px[i] - c[0]), yi = T(py[i] - c[1]), zi = T(pz[i] - c[2]);
@@ -280,8 +314,8 @@ class Interactions final : public ForceModel {
             const T F = ker.gradFactor(r);  // grad_i W_ij = F r_ij
             const T rhoSum = rhoi + srho[k];
             const T invD = T(1) / ((r2 + eta2) * rhoSum);
-            const T invR = invD * rhoSum;  // 1/(r^2 + eta^2)
-            sdr += sV[k] * udotr * F;      // Eq. 11
+            const T invR = invD * rhoSum;              // 1/(r^2 + eta^2)
+            sdr += sV[k] * udotr * F;                  // Eq. 11
             T cu = 0, cr = -(Pi + sP[k]) * sm[k] * F;  // Eq. 12, pressure
             visc.add(sm[k], F, r2, udotr, invD, cu, cr);
             sax += cr * drx + cu * dvx;

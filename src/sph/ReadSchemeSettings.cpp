@@ -75,7 +75,10 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
     if (!(s.cflNumber > 0 && s.cflNumber <= 1)) sub->error("cflNumber", "expected a number in (0, 1]");
     if (s.integrator == IntegratorType::verlet) {
       s.verletSteps = int(sub->getLabelOr("verletSteps", s.verletSteps));
-      if (s.verletSteps < 1) sub->error("verletSteps", "expected a whole number >= 1");
+      // Odd counts alternate the parity of the restarted sequence and drop the scheme to first
+      // order (measured in tests/unit/sph/IntegratorTest.cpp).
+      if (s.verletSteps < 2 || s.verletSteps % 2 != 0)
+        sub->error("verletSteps", "expected an even whole number >= 2 (odd counts make Verlet first order)");
     }
   }
 

@@ -13,7 +13,9 @@ namespace sph {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 
 const char* typeName(std::uint8_t t) {
   switch (t) {
@@ -50,7 +52,8 @@ std::unique_ptr<Scheme> Scheme::create(const SchemeSettings& s) {
   const std::string name = s.combinationName();
   auto forces = makeForceModel(name, p);
   if (!forces)
-    throw FatalError("The scheme combination '" + name + "' is not built; built: " + joinNames(builtCombinations()));
+    throw FatalError("The scheme combination '" + name +
+                     "' is not built; built: " + joinNames(builtCombinations()));
   auto scheme = std::make_unique<Scheme>(s, std::move(forces));
   scheme->prm_ = p;
   return scheme;
@@ -142,17 +145,30 @@ void Scheme::initialise(ParticleStore& ps) {
 }
 
 void Scheme::checkState(ParticleStore& ps, double t) {
+  // One pass: the blow-up check, fluid leaving the domain (counted), fluid pressure (Eq. 10).
   const std::size_t n = ps.size();
   const double rmin = settings_.rhoMinFactor * settings_.rho0, rmax = settings_.rhoMaxFactor * settings_.rho0;
   const double *x = ps.x.data(), *y = ps.y.data(), *z = ps.z.data();
   const real *vx = ps.vx.data(), *vy = ps.vy.data(), *vz = ps.vz.data(), *rho = ps.rho.data();
-  std::size_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad)
+  real* p = ps.p.data();
+  const std::uint8_t* type = ps.type.data();
+  const TaitEOS eos = prm_.eos;
+  const auto& lo = settings_.domainMin;
+  const auto& hi = settings_.domainMax;
+  const bool threeD = settings_.dimension == 3;
+  std::size_t bad = n, outside = 0;
+#pragma omp parallel for schedule(static) reduction(min : bad) reduction(+ : outside)
   for (std::size_t i = 0; i < n; ++i) {
     const double s = x[i] + y[i] + z[i] + double(vx[i]) + double(vy[i]) + double(vz[i]);
     const bool ok = std::isfinite(s) && rho[i] >= rmin && rho[i] <= rmax;  // NaN density fails too
     if (!ok) bad = std::min(bad, i);
+    if (type[i] == 0) {
+      p[i] = real(eos.pressure(rho[i]));
+      outside += x[i] < lo[0] || x[i] > hi[0] || z[i] < lo[2] || z[i] > hi[2] ||
+                 (threeD && (y[i] < lo[1] || y[i] > hi[1]));
+    }
   }
+  outsideCount_ = outside;
   if (bad == n) return;
   std::ostringstream os;
   os.precision(8);
@@ -160,8 +176,8 @@ void Scheme::checkState(ParticleStore& ps, double t) {
   const std::array<double, 3> pos{x[i], y[i], z[i]};
   os << "Particle blow-up at step " << stepIndex_ + 1 << " (t = " << t << " s): " << typeName(ps.type[i])
      << " particle id " << ps.id[i] << " at (" << pos[0] << ' ' << pos[1] << ' ' << pos[2] << ") velocity ("
-     << vx[i] << ' ' << vy[i] << ' ' << vz[i] << ") density " << rho[i] << " (bounds [" << rmin << ", " << rmax
-     << "]). The particles are left in the state at t = " << t - dtLast_ << " s.";
+     << vx[i] << ' ' << vy[i] << ' ' << vz[i] << ") density " << rho[i] << " (bounds [" << rmin << ", "
+     << rmax << "]). The particles are left in the state at t = " << t - dtLast_ << " s.";
   const std::uint64_t id = ps.id[i];
   integrator_->restore(ps);
   eosAll(ps, false);
@@ -171,6 +187,8 @@ void Scheme::checkState(ParticleStore& ps, double t) {
 }
 
 void Scheme::removeOutside(ParticleStore& ps) {
+  lastRemoved_ = 0;
+  if (outsideCount_ == 0) return;  // counted by checkState
   const std::size_t n = ps.size();
   const auto& lo = settings_.domainMin;
   const auto& hi = settings_.domainMax;
@@ -205,9 +223,8 @@ double Scheme::step(ParticleStore& ps, double t, double dt) {
     limit = std::min(limit, deltaTLimit(evaluateForces(ps)));
   });
   dispSinceSort_ += integrator_->stepDisplacement();
-  checkState(ps, t + dt);
+  checkState(ps, t + dt);  // also fluid pressure from density
   removeOutside(ps);
-  eosAll(ps, true);
   ++stepIndex_;
   ++timings_.steps;
   timings_.particleSteps += ps.size();

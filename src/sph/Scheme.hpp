@@ -91,7 +91,7 @@ class Scheme {
   bool initialised_ = false, needSort_ = true;
   double dispSinceSort_ = 0;  // bound on any particle's displacement since the last sort
   double stableDt_ = 0, nuMax_ = 0, dtLast_ = 0;
-  std::size_t lastRemoved_ = 0, totalRemoved_ = 0;
+  std::size_t lastRemoved_ = 0, totalRemoved_ = 0, outsideCount_ = 0;
   std::int64_t stepIndex_ = 0;
   SchemeTimings timings_;
 };

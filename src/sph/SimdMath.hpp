@@ -4,6 +4,7 @@
 // bit-trick start and Newton steps (quadratic: 3 steps reach float, 4 double round-off,
 // a few ulp). x = 0 gives 0. Plain arithmetic only, so it vectorises.
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <type_traits>
 
@@ -12,6 +13,9 @@ namespace sph {
 template <class T>
 inline T simdSqrt(T x) {
   static_assert(std::is_floating_point_v<T>);
+#if defined(__NO_MATH_ERRNO__)
+  return std::sqrt(x);  // vectorises (BuiltSchemes.cpp is built with -fno-math-errno)
+#endif
   if constexpr (std::is_same_v<T, float>) {
     const float xs = x + 1e-30f;
     float y = std::bit_cast<float>(std::int32_t(0x5f375a86) - (std::bit_cast<std::int32_t>(xs) >> 1));

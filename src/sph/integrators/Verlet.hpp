@@ -2,7 +2,8 @@
 // Verlet scheme (Monaghan 1994, as in DualSPHysics), one force evaluation a step:
 //   v^{n+1} = v^{n-1} + 2 dt a^n,  r^{n+1} = r^n + dt v^n + dt^2/2 a^n,  rho^{n+1} = rho^{n-1} + 2 dt D^n,
 // and every verletSteps steps (and the first) an Euler step v^{n+1} = v^n + dt a^n,
-// rho^{n+1} = rho^n + dt D^n, which decouples the odd and even sequences.
+// rho^{n+1} = rho^n + dt D^n, which re-couples the odd and even sequences (keep verletSteps even:
+// odd counts make the scheme first order).
 #include "sph/integrators/Integrator.hpp"
 
 namespace sph {
