@@ -29,6 +29,30 @@ class PointSet {
     cells_[key(p)].push_back(items.size());
     items.push_back({p, entry, true});
   }
+  // Kills the points that `victim` selects lying closer than r (< dx) to a point `near`
+  // selects; returns how many.
+  template <class Victim, class Near>
+  std::size_t removeCloseTo(const Victim& victim, const Near& near, double r) {
+    std::size_t n = 0;
+    for (auto& it : items) {
+      if (!it.alive || !victim(it)) continue;
+      const long long i = cellIndex(it.p.x()), j = cellIndex(it.p.y()), k = cellIndex(it.p.z());
+      bool close = false;
+      for (long long a = i - 1; a <= i + 1 && !close; ++a)
+        for (long long b = j - 1; b <= j + 1 && !close; ++b)
+          for (long long c = k - 1; c <= k + 1 && !close; ++c) {
+            auto cell = cells_.find((a * 1000003LL + b) * 1000033LL + c);
+            if (cell == cells_.end()) continue;
+            for (std::size_t idx : cell->second)
+              if (items[idx].alive && near(items[idx]) && (items[idx].p - it.p).norm() < r) close = true;
+          }
+      if (close) {
+        it.alive = false;
+        ++n;
+      }
+    }
+    return n;
+  }
   template <class Inside>
   void removeInside(const Inside& inside) {
     for (auto& it : items)
@@ -53,6 +77,7 @@ class PointSet {
             if (items[idx].alive && (items[idx].p - p).norm() < r) items[idx].alive = false;
         }
   }
+  long long cellIndex(double v) const { return std::llround(std::floor(v / dx_)); }
   double dx_;
   std::unordered_map<long long, std::vector<std::size_t>> cells_;
 };
@@ -115,6 +140,17 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
       set.removeInside([&](const Vec3& p) { return shape->inside(p); });
     for (const auto& p : pts) set.add(p, static_cast<int>(e));
   }
+
+  // Fluid too close to a boundary particle (a box side that is not a whole number of dx leaves
+  // the last fluid layer nearer the wall than the lattice's dx) is dropped: closer than
+  // minWallDistance·dx (default 0.75; on the lattice the nearest wall particle is dx away).
+  const double minWall = setup.getScalarOr("minWallDistance", 0.75);
+  if (!(minWall >= 0 && minWall < 1)) setup.error("minWallDistance", "expected a fraction of dx in [0, 1)");
+  const auto isFluid = [&](const PointSet::Item& it) {
+    return entryRoles[static_cast<std::size_t>(it.entry)] == "fluid";
+  };
+  r.droppedNearWalls = set.removeCloseTo(
+      isFluid, [&](const PointSet::Item& it) { return !isFluid(it); }, minWall * ctx.dx);
 
   // Hydrostatic density from the local fluid column (formulas.md (e)).
   std::vector<Vec3> fluid;

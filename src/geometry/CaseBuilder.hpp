@@ -22,6 +22,7 @@ struct CaseBuildResult {
   std::vector<GroupSummary> groups;
   Vec3 domainMin, domainMax;
   double c0 = 0, Hmax = 0, h = 0;
+  std::size_t droppedNearWalls = 0;  // fluid points closer than minWallDistance·dx to a wall
 };
 
 // The domain box: setupDict's `domain { min; max; }`, else the bounding box of the particles

@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
     for (const auto& g : r.groups)
       std::cout << "  " << std::left << std::setw(20) << g.name << std::setw(10) << g.role << std::right
                 << std::setw(12) << g.count << " particles\n";
+    if (r.droppedNearWalls)
+      std::cout << "  " << r.droppedNearWalls
+                << " fluid particles dropped: closer than minWallDistance·dx to a boundary particle\n";
     std::cout << "  total " << ps.size() << " particles (fluid " << ps.count(ParticleType::fluid) << ")\n";
     // Store: 3 positions (f64), 3 velocities, density, pressure, mass (real), id, type, group.
     const double bytes = 3 * 8.0 + 6 * sizeof(real) + 8 + 1 + 2;

@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+"""SPHERIC Test 2 (dam break on a box, issue 3): water heights H2 (x = 0.992 m) and H4
+(x = 2.638 m) from postProcessing/waterLevel/*/surfaceElevation.dat against the experiment.
+Prints the RMS difference, the arrival time at H2 and the mean heights; fails only if the
+run did not reach --end (a blow-up).
+
+usage: spheric.py CASE [--end 2] [--plot out.png]"""
+import argparse
+import glob
+import os
+import sys
+
+import numpy as np
+
+ap = argparse.ArgumentParser()
+ap.add_argument("case")
+ap.add_argument("--end", type=float, default=2.0)
+ap.add_argument("--plot", default=None)
+ap.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data",
+                                               "spheric_test2", "test_case_2_exp_data.dat"))
+a = ap.parse_args()
+
+files = sorted(glob.glob(os.path.join(a.case, "postProcessing", "waterLevel", "*", "surfaceElevation.dat")))
+if not files:
+    sys.exit("spheric: no postProcessing/waterLevel/*/surfaceElevation.dat")
+sim = np.vstack([np.loadtxt(f, comments="#") for f in files])
+sim = sim[np.argsort(sim[:, 0])]
+exp = np.loadtxt(a.data, skiprows=1)
+# Experiment columns: 0 time, 1-8 P1..P8, 9-12 file H1..H4 (file H1 <-> x=1.488, H3 <-> x=0.496).
+expH = {"H2 (x = 0.992 m)": exp[:, 10], "H4 (x = 2.638 m)": exp[:, 12]}
+simH = {"H2 (x = 0.992 m)": sim[:, 2], "H4 (x = 2.638 m)": sim[:, 4]}
+tEnd = sim[-1, 0]
+print(f"SPHERIC Test 2, {a.case}: simulated to t = {tEnd:.3f} s")
+window = (exp[:, 0] <= min(tEnd, a.end))
+for name in expH:
+    e = expH[name][window]
+    s = np.interp(exp[window, 0], sim[:, 0], simH[name])
+    rms = np.sqrt(np.mean((s - e) ** 2))
+    print(f"  {name}: RMS difference {rms:.4f} m over 0..{min(tEnd, a.end):g} s; mean height sim {s.mean():.4f} m,"
+          f" experiment {e.mean():.4f} m; max sim {s.max():.3f}, experiment {e.max():.3f} m")
+arr = lambda t, h: t[np.argmax(h > 0.02)] if np.any(h > 0.02) else float("nan")
+print(f"  arrival at H2 (h > 0.02 m): sim {arr(sim[:, 0], sim[:, 2]):.3f} s, experiment {arr(exp[:, 0], exp[:, 10]):.3f} s")
+if a.plot:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axs = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for ax, name in zip(axs, expH):
+        ax.plot(exp[:, 0], expH[name], "k-", lw=0.8, label="experiment (MARIN)")
+        ax.plot(sim[:, 0], simH[name], "r-", label="sphbasin")
+        ax.set_ylabel(f"{name} height [m]")
+        ax.legend()
+        ax.grid(alpha=0.3)
+    axs[-1].set_xlabel("t [s]")
+    axs[-1].set_xlim(0, a.end)
+    fig.tight_layout()
+    fig.savefig(a.plot, dpi=120)
+    print(f"  plot: {a.plot}")
+ok = tEnd >= a.end - 1e-6
+print("  reached the end time" if ok else f"  FAILED: stopped at {tEnd} s before {a.end} s")
+sys.exit(0 if ok else 1)
