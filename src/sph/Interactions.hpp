@@ -127,7 +127,7 @@ class Interactions final : public ForceModel {
           sm[k] = T(qm[k]);
           sV[k] = T(V[k]);
           sP[k] = T(P[k]);
-          sfl[k] = qt[k] == 0 ? T(1) : T(0);
+          if constexpr (Diff<T>::active) sfl[k] = qt[k] == 0 ? T(1) : T(0);
         }
         n += len;
       });

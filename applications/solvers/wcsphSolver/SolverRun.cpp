@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -72,7 +73,8 @@ void printScheme(const SchemeSettings& s, std::size_t n, std::size_t nFluid) {
   if (s.viscosity == ViscosityType::artificial) std::cout << ", alpha = " << s.alpha;
   if (s.densityDiffusion != DensityDiffusionType::none) std::cout << ", delta = " << s.delta;
   std::cout << "\n  " << n << " particles (" << nFluid << " fluid), " << omp_get_max_threads()
-            << " OpenMP threads\n";
+            << " OpenMP threads (OMP_WAIT_POLICY "
+            << (std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "default") << ")\n";
 }
 
 void printReport(const SchemeTimings& t, double wall, double output, double functions, std::size_t n,

@@ -1,9 +1,11 @@
 // wcsphSolver: weakly compressible SPH (paper Eq. 1-15) on the case's particles.
 #include "SolverRun.hpp"
+#include "core/ThreadPolicy.hpp"
 
 using namespace sph;
 
 int main(int argc, char** argv) {
+  preferPassiveOpenMPWait(argc, argv);
   return runProgram([&] {
     ArgList args(
         "wcsphSolver",
