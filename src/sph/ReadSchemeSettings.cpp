@@ -6,14 +6,15 @@ namespace sph {
 
 namespace {
 
+// `what` names the model in the message: "Unknown viscosity 'x'; valid: laminar artificial".
 template <class E, std::size_t N>
-E choose(const Dictionary& d, const std::string& key, const E (&values)[N], E def) {
+E choose(const Dictionary& d, const std::string& key, const E (&values)[N], E def, const std::string& what) {
   std::vector<std::string> names;
   for (E v : values) names.emplace_back(toName(v));
-  const std::string w = d.getChoiceOr(key, names, toName(def));
+  const std::string w = d.getWordOr(key, toName(def));
   for (E v : values)
     if (w == toName(v)) return v;
-  return def;
+  d.error(key, "Unknown " + what + " '" + w + "'; valid: " + joinNames(names));
 }
 
 // A model given either as `key { type T; ... }` or as `key T;`.
@@ -21,8 +22,8 @@ template <class E, std::size_t N>
 E chooseModel(const Dictionary& d, const std::string& key, const E (&values)[N], E def,
               const Dictionary*& sub) {
   sub = d.isDict(key) ? d.subDictPtr(key) : nullptr;
-  if (sub) return choose(*sub, "type", values, def);
-  return choose(d, key, values, def);
+  if (sub) return choose(*sub, "type", values, def, key);
+  return choose(d, key, values, def, key);
 }
 
 double positive(const Dictionary& d, const std::string& key, double def, bool allowZero = false) {
@@ -39,9 +40,10 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
   SchemeSettings s;
   s.dimension = dimension;
   s.dx = dx;
-  s.kernel = choose(d, "kernel", {KernelType::WendlandC2, KernelType::cubicSpline}, s.kernel);
+  s.kernel = choose(d, "kernel", {KernelType::WendlandC2, KernelType::cubicSpline}, s.kernel, "kernel");
   s.hCoef = positive(d, "hCoef", s.hCoef);
-  s.precision = choose(d, "precision", {PairPrecision::single, PairPrecision::double_}, s.precision);
+  s.precision =
+      choose(d, "precision", {PairPrecision::single, PairPrecision::double_}, s.precision, "precision");
   const SoundSpeed snd = SoundSpeed::read(d, phys, Hmax);
   s.c0 = snd.c0;
   s.gamma = snd.gamma;
@@ -96,10 +98,13 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
   // silently other than what the dictionary says.
   for (const char* key : {"kernelCorrection", "turbulence"}) {
     if (!d.found(key)) continue;
-    if (d.isDict(key))
-      d.subDict(key).getChoice("type", {"none"});
-    else
-      d.getChoice(key, {"none"});
+    const Dictionary& m = d.isDict(key) ? d.subDict(key) : d;
+    const std::string k = d.isDict(key) ? "type" : key;
+    const std::string w = m.getWord(k);
+    if (w != "none")
+      m.error(k, "Unknown " + std::string(key) + " '" + w + "'; valid: none (" +
+                     (std::string(key) == "turbulence" ? "the SPS closure, Eq. 8-9" : "CSPM, Eq. 3-4") +
+                     ", is not built yet)");
   }
   return s;
 }
