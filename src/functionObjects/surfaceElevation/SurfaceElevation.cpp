@@ -1,0 +1,118 @@
+#include "functionObjects/surfaceElevation/SurfaceElevation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sph/kernels/WendlandC2.hpp"
+
+namespace sph {
+
+SPH_REGISTER(FunctionObject, SurfaceElevation, "surfaceElevation");
+
+namespace {
+
+constexpr int bisections = 12;
+constexpr std::size_t parallelFrom = 2000000;  // particles x gauges: below, threads cost more
+
+bool isPunct(const Token& t, char c) {
+  return t.kind == Token::Kind::punct && t.text.size() == 1 && t.text[0] == c;
+}
+
+// ((x y) (x y) ...) or N((x y) ...): horizontal points.
+std::vector<Vec3> readGauges(const Dictionary& dict, const std::string& key) {
+  const std::vector<Token>& t = dict.getTokens(key);
+  const std::string what = "expected a list of horizontal points ((x y) (x y) ...)";
+  std::size_t i = 0;
+  if (i < t.size() && t[i].kind == Token::Kind::number) ++i;  // optional count
+  if (i >= t.size() || !isPunct(t[i], '(')) dict.error(key, what);
+  ++i;
+  std::vector<Vec3> out;
+  while (i < t.size() && !isPunct(t[i], ')')) {
+    if (i + 3 >= t.size() || !isPunct(t[i], '(') || t[i + 1].kind != Token::Kind::number ||
+        t[i + 2].kind != Token::Kind::number || !isPunct(t[i + 3], ')'))
+      dict.error(key, what + "; gauge " + std::to_string(out.size()) + " is not (x y)");
+    out.emplace_back(t[i + 1].number, t[i + 2].number, 0.0);
+    i += 4;
+  }
+  if (i + 1 != t.size()) dict.error(key, what);
+  if (out.empty()) dict.error(key, "expected at least one gauge ((x y) ...)");
+  return out;
+}
+
+}  // namespace
+
+SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& dict,
+                                   const FunctionObjectContext& ctx)
+    : FunctionObject(name, dict, ctx), h_(ctx.h), dimension_(ctx.dimension) {
+  if (!(h_ > 0))
+    dict.error("type",
+               "surfaceElevation needs the smoothing length h of the run (got " + std::to_string(h_) + ")");
+  gauges_ = readGauges(dict, "gauges");
+  if (dict.found("stillWaterLevel")) stillWaterLevel_ = dict.getScalar("stillWaterLevel");
+  bedLevel_ = dict.getScalarOr("bedLevel", 0.0);
+  level_.assign(gauges_.size(), bedLevel_);
+  column_.resize(gauges_.size());
+  file_ = std::make_unique<ProbeFile>(outputDir() / "surfaceElevation.dat", "Gauge", gauges_, 2);
+}
+
+template <int Dim>
+double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) {
+  const WendlandC2<Dim> kernel(h_);
+  const double r2max = 4 * h_ * h_;
+  const double xg = gauges_[g].x(), yg = gauges_[g].y();
+  auto& col = column_[g];
+  col.clear();
+  double zTop = -std::numeric_limits<double>::infinity(), zLow = -zTop;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.type[i] != 0) continue;
+    const double ex = ps.x[i] - xg, ey = Dim == 2 ? 0.0 : ps.y[i] - yg;
+    if (ex * ex + ey * ey >= r2max) continue;
+    col.push_back(std::uint32_t(i));
+    zTop = std::max(zTop, ps.z[i]);
+    zLow = std::min(zLow, ps.z[i]);
+  }
+  if (col.empty()) return bedLevel_;
+  const auto phi = [&](double zq) {
+    double s = 0;
+    for (const std::uint32_t j : col) {
+      const double ex = ps.x[j] - xg, ey = Dim == 2 ? 0.0 : ps.y[j] - yg, ez = ps.z[j] - zq;
+      const double r2 = ex * ex + ey * ey + ez * ez;
+      if (r2 < r2max) s += double(ps.mass[j]) / double(ps.rho[j]) * kernel.W(std::sqrt(r2));
+    }
+    return s;
+  };
+  const double dx = ps.dx > 0 ? ps.dx : h_ / 1.5;
+  const double step = dx / 4, zStart = zTop + 2 * h_;  // phi(zStart) = 0
+  const long nSteps = long(std::ceil((zStart - (zLow - 2 * h_)) / step));
+  for (long k = 1; k <= nSteps; ++k) {
+    double lo = zStart - double(k) * step;
+    if (phi(lo) < 0.5) continue;
+    double hi = lo + step;  // phi(hi) < 0.5 <= phi(lo)
+    for (int b = 0; b < bisections; ++b) {
+      const double mid = 0.5 * (lo + hi);
+      (phi(mid) >= 0.5 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+  return bedLevel_;  // dry: no fluid column reaches phi = 0.5
+}
+
+void SurfaceElevation::measure(const ParticleStore& ps) {
+  const long n = long(gauges_.size());
+#pragma omp parallel for schedule(dynamic) if (ps.size() * gauges_.size() >= parallelFrom)
+  for (long g = 0; g < n; ++g)
+    level_[std::size_t(g)] =
+        dimension_ == 2 ? surfaceAt<2>(ps, std::size_t(g)) : surfaceAt<3>(ps, std::size_t(g));
+}
+
+void SurfaceElevation::sample(const ParticleStore& ps, double time) {
+  measure(ps);
+  file_->beginRow(time);
+  for (std::size_t g = 0; g < gauges_.size(); ++g) file_->value(eta(g));
+  file_->endRow();
+}
+
+void SurfaceElevation::finish() { file_->flush(); }
+
+}  // namespace sph

@@ -1,0 +1,55 @@
+#pragma once
+// surfaceElevation (DESIGN §7): wave gauges at horizontal points (x, y). The free surface
+// over a gauge is the highest z on the vertical line through it where the kernel-summed
+// fluid volume fraction
+//   phi(z) = sum_j V_j W(|r(z) - r_j|),   V_j = m_j / rho_j   (Wendland C2, the run's h)
+// crosses 0.5 (phi ~ 1 inside the fluid, 1/2 on a flat surface, dx/2 above the top
+// particles). Method: phi is scanned downward from 2h above the highest fluid particle within
+// 2h of the line (phi = 0 there) in steps of dx/4; the first step with phi >= 0.5 brackets
+// the crossing, which 12 bisections refine (to dx/2^14). A splash drop (one particle: phi
+// <= W(0) V = 0.25 in 2D at h = 1.5 dx) is not water; a gauge with no crossing is dry and
+// reads the bed, `bedLevel` (default 0).
+//
+//   NAME { type surfaceElevation; gauges ((x y) ...); stillWaterLevel 0.3; writeInterval 0.001; }
+//
+// Writes postProcessing/NAME/<startTime>/surfaceElevation.dat: Time, eta per gauge, eta
+// relative to stillWaterLevel when given, else the absolute height z of the surface. In 2D
+// (x–z plane) the y of a gauge is ignored.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "functionObjects/FunctionObject.hpp"
+#include "functionObjects/probes/ProbeFile.hpp"
+
+namespace sph {
+
+class SurfaceElevation : public FunctionObject {
+ public:
+  SurfaceElevation(const std::string& name, const Dictionary& dict, const FunctionObjectContext& ctx);
+  void finish() override;
+
+  // Finds the surface at every gauge from `ps` (what sample() writes); results below.
+  void measure(const ParticleStore& ps);
+  const std::vector<Vec3>& gauges() const { return gauges_; }      // (x y 0)
+  double level(std::size_t gauge) const { return level_[gauge]; }  // absolute z of the surface
+  double eta(std::size_t gauge) const { return level_[gauge] - (stillWaterLevel_ ? *stillWaterLevel_ : 0); }
+
+ protected:
+  void sample(const ParticleStore& ps, double time) override;
+
+ private:
+  template <int Dim>
+  double surfaceAt(const ParticleStore& ps, std::size_t g);
+
+  std::vector<Vec3> gauges_;
+  std::optional<double> stillWaterLevel_;
+  double bedLevel_ = 0, h_ = 0;
+  int dimension_ = 3;
+  std::unique_ptr<ProbeFile> file_;
+  std::vector<double> level_;
+  std::vector<std::vector<std::uint32_t>> column_;  // per gauge, fluid within 2h of its line
+};
+
+}  // namespace sph

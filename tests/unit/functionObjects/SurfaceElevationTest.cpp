@@ -1,0 +1,123 @@
+// surfaceElevation: the phi = 0.5 crossing of the kernel-summed fluid volume fraction on the
+// vertical through a gauge (DESIGN §7), against blocks whose surface is known.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <sstream>
+
+#include "../core/TempCase.hpp"
+#include "LatticeBlock.hpp"
+#include "functionObjects/surfaceElevation/SurfaceElevation.hpp"
+
+using namespace sph;
+using sph::test::addBlock;
+using sph::test::TempCase;
+
+namespace {
+
+FunctionObjectContext context(const TempCase& tc, int dim, double h) {
+  FunctionObjectContext ctx;
+  ctx.caseRoot = tc.dir();
+  ctx.startTimeName = "0";
+  ctx.h = h;
+  ctx.dimension = dim;
+  return ctx;
+}
+
+SurfaceElevation gauges(const TempCase& tc, int dim, double h, const std::string& list,
+                        const std::string& extra = "") {
+  return SurfaceElevation("gauges",
+                          Dictionary::parse("type surfaceElevation; gauges (" + list + ");" + extra),
+                          context(tc, dim, h));
+}
+
+}  // namespace
+
+// A lattice block filled to H (top particles at H - dx/2): the surface is at H. Required
+// within dx/4; measured 0.003 dx (2D) and 0.0013 dx (3D), so the tests hold it to dx/20.
+TEST(SurfaceElevation, StillBlock2D) {
+  TempCase tc;
+  const double dx = 0.01, H = 0.3;
+  ParticleStore ps;
+  addBlock(ps, {0, 0, 0}, {1, 0, H}, dx, 2);
+  auto se = gauges(tc, 2, 1.5 * dx, "(0.5 0) (0.503 7) (0.1234 0)", "stillWaterLevel 0.3;");
+  se.measure(ps);
+  for (std::size_t g = 0; g < 3; ++g) {
+    EXPECT_NEAR(se.level(g), H, dx / 20) << "gauge " << g;
+    EXPECT_NEAR(se.eta(g), 0.0, dx / 20) << "gauge " << g;
+  }
+}
+
+TEST(SurfaceElevation, StillBlock3D) {
+  TempCase tc;
+  const double dx = 0.02, H = 0.2;
+  ParticleStore ps;
+  addBlock(ps, {0, 0, 0}, {0.4, 0.4, H}, dx, 3);
+  auto se = gauges(tc, 3, 1.5 * dx, "(0.2 0.2) (0.1234 0.2567)");
+  se.measure(ps);
+  for (std::size_t g = 0; g < 2; ++g) EXPECT_NEAR(se.level(g), H, dx / 20) << "gauge " << g;
+}
+
+// Surface z = 0.2 + 0.25 x: the lattice points below it (a staircase of dx steps that the
+// kernel smooths); the level within dx/4 of the plane at every gauge (measured at most
+// 0.18 dx over 160 gauges; the still block: 0.003 dx).
+TEST(SurfaceElevation, SlopedSurface2D) {
+  TempCase tc;
+  const double dx = 0.01;
+  const auto surface = [](double x) { return 0.2 + 0.25 * x; };
+  ParticleStore ps;
+  addBlock(ps, {0, 0, 0}, {1, 0, 0.5}, dx, 2, [&](double x, double, double z) { return z < surface(x); });
+  std::string list;
+  std::vector<double> xs;
+  for (double x = 0.2; x < 0.8; x += 0.0371) xs.push_back(x), list += "(" + std::to_string(x) + " 0) ";
+  auto se = gauges(tc, 2, 1.5 * dx, list);
+  se.measure(ps);
+  for (std::size_t g = 0; g < xs.size(); ++g)
+    EXPECT_NEAR(se.level(g), surface(xs[g]), dx / 4) << "gauge at x = " << xs[g];
+}
+
+TEST(SurfaceElevation, DryGaugeReadsTheBedAndADropIsNotWater) {
+  TempCase tc;
+  const double dx = 0.01;
+  ParticleStore ps;
+  addBlock(ps, {0, 0, 0}, {0.5, 0, 0.2}, dx, 2);
+  ps.push_back(0.25, 0, 0.4, 0, 0, 0, 1000, 0, 1000 * dx * dx, ps.size(), ParticleType::fluid, 0);
+  auto se = gauges(tc, 2, 1.5 * dx, "(0.25 0) (2 0)", "bedLevel -0.1; stillWaterLevel 0.2;");
+  se.measure(ps);
+  EXPECT_NEAR(se.level(0), 0.2, dx / 4);
+  EXPECT_DOUBLE_EQ(se.level(1), -0.1);
+  EXPECT_DOUBLE_EQ(se.eta(1), -0.3);
+}
+
+TEST(SurfaceElevation, FileHeaderAndRows) {
+  TempCase tc;
+  const double dx = 0.01;
+  ParticleStore ps;
+  addBlock(ps, {0, 0, 0}, {0.5, 0, 0.2}, dx, 2);
+  auto se = gauges(tc, 2, 1.5 * dx, "(0.1 0) (0.3 0.5)", "stillWaterLevel 0.15;");
+  se.step(ps, 0.01);
+  se.step(ps, 0.02);
+  std::ifstream is(tc.dir() / "postProcessing" / "gauges" / "0" / "surfaceElevation.dat");
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(is, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0], "# Gauge 0 (0.1 0)");
+  EXPECT_EQ(lines[1], "# Gauge 1 (0.3 0.5)");
+  EXPECT_TRUE(std::regex_match(lines[2], std::regex(R"(#\s+Time\s+0\s+1)"))) << lines[2];
+  for (int r = 0; r < 2; ++r) {
+    std::istringstream row(lines[3 + std::size_t(r)]);
+    std::vector<double> v{std::istream_iterator<double>(row), {}};
+    ASSERT_EQ(v.size(), 3u);
+    EXPECT_NEAR(v[0], 0.01 * (r + 1), 1e-12);
+    EXPECT_NEAR(v[1], 0.05, dx / 4);
+    EXPECT_NEAR(v[2], 0.05, dx / 4);
+  }
+}
+
+TEST(SurfaceElevation, BadGaugeListIsAnError) {
+  TempCase tc;
+  EXPECT_THROW(gauges(tc, 2, 0.015, "(0.1 0 0.2)"), FatalIOError);
+  EXPECT_THROW(gauges(tc, 2, 0.015, ""), FatalIOError);
+}
