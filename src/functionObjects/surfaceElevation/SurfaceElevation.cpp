@@ -51,6 +51,7 @@ SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& di
   gauges_ = readGauges(dict, "gauges");
   if (dict.found("stillWaterLevel")) stillWaterLevel_ = dict.getScalar("stillWaterLevel");
   bedLevel_ = dict.getScalarOr("bedLevel", 0.0);
+  highest_ = dict.getChoiceOr("surface", {"bedConnected", "highest"}, "bedConnected") == "highest";
   level_.assign(gauges_.size(), bedLevel_);
   column_.resize(gauges_.size());
   file_ = std::make_unique<ProbeFile>(outputDir() / "surfaceElevation.dat", "Gauge", gauges_, 2);
@@ -83,6 +84,24 @@ double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) {
     return s;
   };
   const double dx = ps.dx > 0 ? ps.dx : h_ / 1.5;
+  const auto refine = [&](double lo, double hi) {  // phi(lo) >= 0.5 > phi(hi)
+    for (int b = 0; b < bisections; ++b) {
+      const double mid = 0.5 * (lo + hi);
+      (phi(mid) >= 0.5 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  if (!highest_) {
+    // Up from the lowest fluid: the first downward crossing after phi has reached 0.5.
+    const double step = dx / 4;
+    bool wet = false;
+    for (double z = zLow; z <= zTop + 2 * h_; z += step) {
+      const bool in = phi(z) >= 0.5;
+      if (in) wet = true;
+      if (wet && !in) return refine(z - step, z);
+    }
+    return bedLevel_;  // no water column reaches phi = 0.5
+  }
   const double step = dx / 4, zStart = zTop + 2 * h_;  // phi(zStart) = 0
   const long nSteps = long(std::ceil((zStart - (zLow - 2 * h_)) / step));
   for (long k = 1; k <= nSteps; ++k) {

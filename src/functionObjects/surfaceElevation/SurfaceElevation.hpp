@@ -1,7 +1,7 @@
 #pragma once
 // surfaceElevation (DESIGN §7): wave gauges at horizontal points (x, y). The free surface
-// over a gauge is the highest z on the vertical line through it where the kernel-summed
-// fluid volume fraction
+// over a gauge is where, on the vertical line through it, the kernel-summed fluid volume
+// fraction
 //   phi(z) = sum_j V_j W(|r(z) - r_j|),   V_j = m_j / rho_j   (Wendland C2, the run's h)
 // crosses 0.5 (phi ~ 1 inside the fluid, 1/2 on a flat surface, dx/2 above the top
 // particles). Method: phi is scanned downward from 2h above the highest fluid particle within
@@ -9,6 +9,10 @@
 // the crossing, which 12 bisections refine (to dx/2^14). A splash drop (one particle: phi
 // <= W(0) V = 0.25 in 2D at h = 1.5 dx) is not water; a gauge with no crossing is dry and
 // reads the bed, `bedLevel` (default 0).
+// Which crossing: `surface bedConnected;` (default) the top of the water standing on the bed,
+// the first crossing scanning up from the lowest fluid near the line, so an airborne sheet or
+// jet above an air gap is not counted (as a wire gauge measures the wetted column);
+// `surface highest;` the highest crossing (the scan above, from the top).
 //
 //   NAME { type surfaceElevation; gauges ((x y) ...); stillWaterLevel 0.3; writeInterval 0.001; }
 //
@@ -46,6 +50,7 @@ class SurfaceElevation : public FunctionObject {
   std::vector<Vec3> gauges_;
   std::optional<double> stillWaterLevel_;
   double bedLevel_ = 0, h_ = 0;
+  bool highest_ = false;  // surface highest: the topmost crossing
   int dimension_ = 3;
   std::unique_ptr<ProbeFile> file_;
   std::vector<double> level_;

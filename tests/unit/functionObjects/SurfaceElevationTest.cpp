@@ -91,6 +91,22 @@ TEST(SurfaceElevation, DryGaugeReadsTheBedAndADropIsNotWater) {
   EXPECT_DOUBLE_EQ(se.eta(1), -0.3);
 }
 
+// Water 0.2 deep with an airborne sheet 4 dx thick at z = 0.5 over it (a jet): the wetted
+// column (default) is 0.2, the highest crossing the sheet's top.
+TEST(SurfaceElevation, AirborneSheetIsNotTheWaterColumnUnlessAskedFor) {
+  TempCase tc;
+  const double dx = 0.01;
+  ParticleStore ps;
+  addBlock(ps, {0, 0, 0}, {0.5, 0, 0.2}, dx, 2);
+  addBlock(ps, {0, 0, 0.5}, {0.5, 0, 0.54}, dx, 2);
+  auto connected = gauges(tc, 2, 1.5 * dx, "(0.25 0)");
+  connected.measure(ps);
+  EXPECT_NEAR(connected.level(0), 0.2, dx / 4);
+  auto highest = gauges(tc, 2, 1.5 * dx, "(0.25 0)", "surface highest;");
+  highest.measure(ps);
+  EXPECT_NEAR(highest.level(0), 0.54, dx / 4);
+}
+
 TEST(SurfaceElevation, FileHeaderAndRows) {
   TempCase tc;
   const double dx = 0.01;
