@@ -18,10 +18,8 @@ TEST(FunctionObjectSelection, UnknownTypeListsRegisteredNames) {
   const Dictionary control =
       Dictionary::parse("functions\n{\n    gauges\n    {\n        type  surfaceElevations;\n    }\n}\n",
                         "case/system/controlDict");
-  FunctionObjectContext ctx;
-  ctx.caseRoot = tc.dir();
-  ctx.startTimeName = "0";
-  ctx.h = 0.01;
+  // Aggregate initialisation (assigning the name triggers a false g++ 12 -Wrestrict warning).
+  const FunctionObjectContext ctx{tc.dir(), "0", 1000, 0, 7, 0.01, 3};
   try {
     FunctionObject::readAll(control, ctx);
     FAIL() << "expected an error";
