@@ -28,8 +28,8 @@ using Factory = std::function<std::unique_ptr<ForceModel>(const PairParams&)>;
 
 template <int Dim, template <int, class> class K, template <class> class V, template <class> class D, class T>
 std::pair<std::string, Factory> entry() {
-  std::string name = std::to_string(Dim) + "D " + K<Dim, T>::name + ' ' + V<T>::name + ' ' + D<T>::name + ' ' +
-                     (std::is_same_v<T, float> ? "single" : "double");
+  std::string name = std::to_string(Dim) + "D " + K<Dim, T>::name + ' ' + V<T>::name + ' ' + D<T>::name +
+                     ' ' + (std::is_same_v<T, float> ? "single" : "double");
   return {name, [](const PairParams& p) { return std::make_unique<Interactions<Dim, K, V, D, T>>(p); }};
 }
 

@@ -40,7 +40,8 @@ struct PairParams {
   std::array<double, 3> g{0, 0, -9.81};
   double nu0 = 1e-6, alpha = 0, delta = 0, beta = 0.7;
   bool modifiedDBC = true;
-  double skin = 0;  // absolute skin s of the cell list [m]: cells are 2h + s
+  bool wallDensityFromPressure = false;  // modified DBC: boundary density from Eq. 13's pressure
+  double skin = 0;                       // absolute skin s of the cell list [m]: cells are 2h + s
 };
 
 class ForceModel {

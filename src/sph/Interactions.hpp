@@ -247,12 +247,24 @@ class Interactions final : public ForceModel {
     if constexpr (Bnd::shepard) {
       real* pw = ps.p.data();
       real* P = P_.data();
+      real* V = V_.data();
+      real* rhoW = ps.rho.data();
+      const real* m = ps.mass.data();
       const std::size_t np = ps.size();
+      const bool resetDensity = prm_.wallDensityFromPressure;
+      const TaitEOS eos = prm_.eos;
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < np; ++i)
         if (type[i] != 0) {
           pw[i] = pNew[i];
-          P[i] = pw[i] / (rho[i] * rho[i]);
+          // The wall's density follows its pressure (Eq. 10 inverted, not below rho0), so
+          // p'_k of Eq. 13 is the previous p_k plus this step's compression, not a sum of
+          // every earlier impact.
+          if (resetDensity) {
+            rhoW[i] = real(std::max(eos.rho0, eos.density(std::max(double(pw[i]), 0.0))));
+            V[i] = m[i] / rhoW[i];
+          }
+          P[i] = pw[i] / (rhoW[i] * rhoW[i]);
         }
     }
   }

@@ -68,6 +68,7 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
   if (sub && s.boundary == BoundaryType::modifiedDBC) {
     s.beta = sub->getScalarOr("beta", s.beta);
     if (!(s.beta >= 0 && s.beta <= 1)) sub->error("beta", "expected a blending factor in [0, 1] (Eq. 13)");
+    s.wallDensityFromPressure = sub->getBoolOr("densityFromPressure", s.wallDensityFromPressure);
   }
 
   s.integrator = chooseModel(d, "timeIntegration", {IntegratorType::symplectic, IntegratorType::verlet},

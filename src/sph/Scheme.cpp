@@ -48,6 +48,7 @@ std::unique_ptr<Scheme> Scheme::create(const SchemeSettings& s) {
   p.delta = s.delta;
   p.beta = s.beta;
   p.modifiedDBC = s.boundary == BoundaryType::modifiedDBC;
+  p.wallDensityFromPressure = s.wallDensityFromPressure;
   p.skin = 2.0 * p.h * s.neighbourSkin;
   const std::string name = s.combinationName();
   auto forces = makeForceModel(name, p);
@@ -137,7 +138,13 @@ void Scheme::initialise(ParticleStore& ps) {
                          std::to_string(ps.id[i]) + ")");
   needSort_ = true;
   eosAll(ps, false);
-  const ForceStats st = evaluateForces(ps);
+  // One evaluation for the first dt; it may set wall densities from their pressure (modified
+  // DBC), which the first step does itself: keep the state as given, so a restart steps from
+  // exactly what was written.
+  std::vector<real> rhoGiven = ps.rho;
+  const ForceStats st = evaluateForces(ps);  // sorts ps: rhoGiven follows below
+  cells_.reorder(rhoGiven, rhoBuffer_);
+  ps.rho.swap(rhoGiven);
   stableDt_ = deltaTLimit(st);
   integrator_->reset(ps);
   lastRemoved_ = 0;

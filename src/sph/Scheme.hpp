@@ -94,6 +94,7 @@ class Scheme {
   std::size_t lastRemoved_ = 0, totalRemoved_ = 0, outsideCount_ = 0;
   std::int64_t stepIndex_ = 0;
   SchemeTimings timings_;
+  std::vector<real> rhoBuffer_;
 };
 
 }  // namespace sph

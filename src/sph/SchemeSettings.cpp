@@ -47,9 +47,9 @@ ViscosityType viscosityFromName(const std::string& w) {
   return fromName(w, "viscosity", {ViscosityType::laminar, ViscosityType::artificial});
 }
 DensityDiffusionType densityDiffusionFromName(const std::string& w) {
-  return fromName(w, "densityDiffusion",
-                  {DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi,
-                   DensityDiffusionType::Fourtakas});
+  return fromName(
+      w, "densityDiffusion",
+      {DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi, DensityDiffusionType::Fourtakas});
 }
 BoundaryType boundaryFromName(const std::string& w) {
   return fromName(w, "boundary", {BoundaryType::modifiedDBC, BoundaryType::DBC});

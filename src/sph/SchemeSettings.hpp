@@ -18,16 +18,16 @@ enum class IntegratorType { symplectic, verlet };
 enum class PairPrecision { single, double_ };
 
 struct SchemeSettings {
-  int dimension = 3;  // 2: x-z plane, gravity along -z, y column 0
-  double dx = 0;      // initial particle spacing [m]
+  int dimension = 3;   // 2: x-z plane, gravity along -z, y column 0
+  double dx = 0;       // initial particle spacing [m]
   double hCoef = 1.5;  // h = hCoef dx
   KernelType kernel = KernelType::WendlandC2;
 
   double rho0 = 1000;  // reference density [kg/m3]
   double nu0 = 1e-6;   // laminar kinematic viscosity [m2/s], Eq. 7
   std::array<double, 3> gravity{0, 0, -9.81};
-  double c0 = 0;      // speed of sound at rho0 [m/s]; >= 10 max speed (Eq. 10)
-  double gamma = 7;   // Tait exponent, Eq. 10
+  double c0 = 0;     // speed of sound at rho0 [m/s]; >= 10 max speed (Eq. 10)
+  double gamma = 7;  // Tait exponent, Eq. 10
 
   ViscosityType viscosity = ViscosityType::laminar;
   double alpha = 0.01;  // Monaghan artificial viscosity coefficient
@@ -35,6 +35,10 @@ struct SchemeSettings {
   double delta = 0.1;  // delta-SPH coefficient
   BoundaryType boundary = BoundaryType::modifiedDBC;
   double beta = 0.7;  // modified DBC blending, Eq. 13
+  // Modified DBC: after Eq. 13 the boundary particle's density is set from its pressure
+  // (Tait inverted, not below rho0), so its own EOS pressure p'_k does not keep the
+  // compression of earlier impacts.
+  bool wallDensityFromPressure = false;
 
   IntegratorType integrator = IntegratorType::symplectic;
   int verletSteps = 40;  // Verlet: an Euler step every verletSteps steps

@@ -199,6 +199,11 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
     }
     out.pMag[id] = pScale[k];
     out.p[id] = pb[k];
+    if (s.boundary == BoundaryType::modifiedDBC && s.wallDensityFromPressure) {
+      // The wall's density follows its pressure (Tait inverted, not below rho0).
+      rho[k] = std::max(rho0, rho0 * std::pow(1 + std::max(pb[k], 0.0) / B, 1 / gam));
+      Vol[k] = m[k] / rho[k];
+    }
   }
   // Fluid particles: Eq. 11, Eq. 12 with the chosen viscosity, density diffusion.
   for (std::size_t i = 0; i < n; ++i) {
@@ -276,7 +281,8 @@ class InteractionsCrossCheck : public ::testing::TestWithParam<ComboTuple> {};
 TEST_P(InteractionsCrossCheck, MatchesBruteForce) {
   const ScopedThreads oneThread(1);
   const Combo c = toCombo(GetParam());
-  const SchemeSettings s = settingsFor(c);
+  SchemeSettings s = settingsFor(c);
+  s.wallDensityFromPressure = c.dim == 3;  // both settings of the modified DBC are checked
   ParticleStore ps = perturbedBlock(c.dim, s.dx, 42u + unsigned(c.dim));
   const RefResult ref = reference(ps, s);  // before the scheme re-sorts the store
   const double tol = c.prec == PairPrecision::double_ ? 1e-10 : 1e-4;
@@ -434,15 +440,17 @@ TEST(InteractionsThreads, BitwiseIdenticalWithOneAndTwoThreads) {
         }
         ps.append(blk);
       }
-      auto scheme = Scheme::create(s);
+      // Two schemes on two copies: an evaluation sets the walls' density (modified DBC).
+      ParticleStore ps2 = ps;
+      auto scheme = Scheme::create(s), scheme2 = Scheme::create(s);
       omp_set_num_threads(1);
       const ForceStats st1 = scheme->evaluateForces(ps);
       const Rates r1 = scheme->rates();
       const std::vector<real> p1 = ps.p;
       omp_set_num_threads(2);
-      const ForceStats st2 = scheme->evaluateForces(ps);
-      const Rates& r2 = scheme->rates();
-      EXPECT_EQ(scheme->timings().sorts, 1u);  // same order both times
+      const ForceStats st2 = scheme2->evaluateForces(ps2);
+      const Rates& r2 = scheme2->rates();
+      EXPECT_EQ(ps.id, ps2.id);  // the same sorted order
       ASSERT_GT(scheme->cellList().occupiedCells().size(), 64u);
       auto same = [](const std::vector<real>& a, const std::vector<real>& b) {
         if (a.size() != b.size()) return false;
@@ -454,7 +462,8 @@ TEST(InteractionsThreads, BitwiseIdenticalWithOneAndTwoThreads) {
       EXPECT_TRUE(same(r1.ax, r2.ax) && same(r1.ay, r2.ay) && same(r1.az, r2.az))
           << dim << "D " << toName(prec);
       EXPECT_TRUE(same(r1.drho, r2.drho)) << dim << "D " << toName(prec);
-      EXPECT_TRUE(same(p1, ps.p)) << dim << "D " << toName(prec);
+      EXPECT_TRUE(same(p1, ps2.p)) << dim << "D " << toName(prec);
+      EXPECT_TRUE(same(ps.rho, ps2.rho)) << dim << "D " << toName(prec);
       EXPECT_EQ(st1.maxAccel2, st2.maxAccel2);
       EXPECT_EQ(st1.maxMu, st2.maxMu);
     }
