@@ -21,7 +21,9 @@ void ArgList::addTimeOptions() {
   addOption("time", "RANGES", "times to process, e.g. '0.5', '0:1', ':0.2,1.5', '1:' (comma-separated)");
   addBoolOption("latestTime", "process the latest time only");
 }
-void ArgList::addParallelOption() { addBoolOption("parallel", "run in parallel (under mpirun) on processorN/"); }
+void ArgList::addParallelOption() {
+  addBoolOption("parallel", "run in parallel (under mpirun) on processorN/");
+}
 void ArgList::addDryRunOption() { addBoolOption("dry-run", "report what would be done, write nothing"); }
 void ArgList::addNoFunctionObjectsOption() {
   addBoolOption("noFunctionObjects", "do not run the function objects of controlDict");
@@ -36,8 +38,8 @@ bool ArgList::parse(int argc, char** argv) {
       if (it == options_.end()) {
         std::vector<std::string> names;
         for (const auto& [n, o] : options_) names.push_back("-" + n);
-        throw FatalError(program_ + ": unknown option '" + a + "'; valid: " + joinNames(names) +
-                         "\n(see " + program_ + " -help)");
+        throw FatalError(program_ + ": unknown option '" + a + "'; valid: " + joinNames(names) + "\n(see " +
+                         program_ + " -help)");
       }
       if (name == "help") {
         printUsage(std::cout);
@@ -46,9 +48,9 @@ bool ArgList::parse(int argc, char** argv) {
       if (it->second.argName.empty()) {
         values_[name] = "";
       } else {
-        if (i + 1 >= argc)
-          throw FatalError(program_ + ": option '" + a + "' expects " + it->second.argName);
+        if (i + 1 >= argc) throw FatalError(program_ + ": option '" + a + "' expects " + it->second.argName);
         values_[name] = argv[++i];
+        repeated_[name].push_back(values_[name]);
       }
     } else {
       positional_.push_back(a);
@@ -64,6 +66,11 @@ const std::string& ArgList::get(const std::string& name) const {
   auto it = values_.find(name);
   if (it == values_.end()) throw FatalError(program_ + ": option -" + name + " is required");
   return it->second;
+}
+
+std::vector<std::string> ArgList::values(const std::string& name) const {
+  auto it = repeated_.find(name);
+  return it == repeated_.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::string ArgList::getOr(const std::string& name, const std::string& def) const {

@@ -15,9 +15,9 @@ class ArgList {
 
   void addOption(const std::string& name, const std::string& argName, const std::string& help);
   void addBoolOption(const std::string& name, const std::string& help);
-  void addTimeOptions();        // -time RANGES, -latestTime
-  void addParallelOption();     // -parallel
-  void addDryRunOption();       // -dry-run
+  void addTimeOptions();     // -time RANGES, -latestTime
+  void addParallelOption();  // -parallel
+  void addDryRunOption();    // -dry-run
   void addNoFunctionObjectsOption();
 
   // Returns false when -help was given (usage printed); throws FatalError on a bad flag.
@@ -25,6 +25,8 @@ class ArgList {
 
   bool found(const std::string& name) const { return values_.count(name) != 0; }
   const std::string& get(const std::string& name) const;
+  // Every value given to an option that may be repeated (-func a -func b), in order.
+  std::vector<std::string> values(const std::string& name) const;
   std::string getOr(const std::string& name, const std::string& def) const;
   const std::filesystem::path& caseDir() const { return case_; }
   const std::string& program() const { return program_; }
@@ -38,6 +40,7 @@ class ArgList {
   std::string program_, synopsis_;
   std::map<std::string, Option> options_;
   std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> repeated_;
   std::vector<std::string> positional_;
   std::filesystem::path case_ = ".";
 };

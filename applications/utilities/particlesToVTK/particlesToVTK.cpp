@@ -10,28 +10,13 @@
 #include "core/Error.hpp"
 #include "io/CaseDirectory.hpp"
 #include "io/ParticleFile.hpp"
+#include "io/TimeSelection.hpp"
 #include "io/VtkWriter.hpp"
 
 namespace {
 
 using namespace sph;
 namespace fs = std::filesystem;
-
-std::vector<TimeEntry> selectedTimes(const ArgList& args, const CaseDirectory& cd,
-                                     const std::vector<TimeEntry>& all) {
-  if (!args.found("time") && !args.found("latestTime")) return all;
-  std::vector<TimeEntry> sel;
-  if (args.found("time")) sel = cd.selectTimes(args.get("time"));
-  if (args.found("latestTime") && (sel.empty() || sel.back().name != all.back().name))
-    sel.push_back(all.back());
-  if (sel.empty()) {
-    std::vector<std::string> names;
-    for (const auto& t : all) names.push_back(t.name);
-    throw FatalError("particlesToVTK: no time folder matches -time '" + args.get("time") +
-                     "'; time folders: " + joinNames(names));
-  }
-  return sel;
-}
 
 // Output file name of every time folder: <case>_<timeIndex>.vtp, or <case>_<place>.vtp.
 std::map<std::string, std::string> vtpNames(const CaseDirectory& cd, const std::vector<TimeEntry>& all) {
@@ -80,7 +65,7 @@ int particlesToVTK(const ArgList& args) {
     throw FatalError("particlesToVTK: no time folders with particles.h5 in case '" + cd.root().string() +
                      "'" +
                      (cd.processorDirs().empty() ? "" : " (it is decomposed: run reconstructCase first)"));
-  const std::vector<TimeEntry> sel = selectedTimes(args, cd, all);
+  const std::vector<TimeEntry> sel = selectedTimes(args, cd);
   const std::map<std::string, std::string> names = vtpNames(cd, all);
   const std::string caseName = cd.caseName();
   const fs::path vtkDir = cd.root() / "VTK";
