@@ -22,6 +22,7 @@ struct FunctionObjectContext {
   std::string startTimeName;  // names the output folder
   double rho0 = 1000, c0 = 0, gamma = 7, h = 0;
   int dimension = 3;
+  double nu = 1e-6;  // laminar kinematic viscosity [m2/s] (viscous forces)
 };
 
 class FunctionObject {

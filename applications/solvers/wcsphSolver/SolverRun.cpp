@@ -141,7 +141,7 @@ int runSolver(const ArgList& args) {
   printScheme(s, ps.size(), ps.count(ParticleType::fluid));
   scheme->initialise(ps);
 
-  FunctionObjectContext ctx{cd.root(), start.name, s.rho0, s.c0, s.gamma, s.h(), s.dimension};
+  FunctionObjectContext ctx{cd.root(), start.name, s.rho0, s.c0, s.gamma, s.h(), s.dimension, s.nu0};
   std::vector<std::unique_ptr<FunctionObject>> functions;
   if (!args.found("noFunctionObjects")) functions = FunctionObject::readAll(control, ctx);
   control.warnUnused(std::cerr);

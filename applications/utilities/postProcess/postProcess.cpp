@@ -38,7 +38,7 @@ int postProcess(const ArgList& args) {
   all.setDict("functions", list);
 
   const ParticleStore ps0 = readParticleFile(cd.timePath(times.front().name) / "particles.h5");
-  FunctionObjectContext ctx{cd.root(), times.front().name, phys.rho0, 0, 7, ps0.h, ps0.dimension};
+  FunctionObjectContext ctx{cd.root(), times.front().name, phys.rho0, 0, 7, ps0.h, ps0.dimension, phys.nu};
   auto functions = FunctionObject::readAll(all, ctx);
   for (const auto& t : times) {
     const ParticleStore ps = readParticleFile(cd.timePath(t.name) / "particles.h5");
