@@ -2,7 +2,9 @@
 // vertical through a gauge (DESIGN §7), against blocks whose surface is known.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <regex>
 #include <sstream>
@@ -76,6 +78,37 @@ TEST(SurfaceElevation, SlopedSurface2D) {
   se.measure(ps);
   for (std::size_t g = 0; g < xs.size(); ++g)
     EXPECT_NEAR(se.level(g), surface(xs[g]), dx / 4) << "gauge at x = " << xs[g];
+}
+
+// Issue 5: a sine surface z = d + A sin(k x) at 10 particles per amplitude (A = 10 dx, one
+// wavelength of 2 m) gives its amplitude within 3 % (a least-squares fit of sin and cos at k
+// over 100 gauges) and its mean level within dx/4.
+TEST(SurfaceElevation, SineSurfaceAmplitude2D) {
+  TempCase tc;
+  const double dx = 0.01, d = 0.3, A = 10 * dx, L = 2.0, k = 2 * M_PI / L;
+  const auto surface = [&](double x) { return d + A * std::sin(k * x); };
+  ParticleStore ps;
+  addBlock(ps, {0, 0, 0}, {L, 0, 0.5}, dx, 2, [&](double x, double, double z) { return z < surface(x); });
+  std::ostringstream list;  // (std::string + in a loop trips a false g++ 12 -Wrestrict warning)
+  std::vector<double> xs;
+  for (int g = 0; g < 100; ++g) {
+    xs.push_back((g + 0.5) * L / 100);
+    list << '(' << xs.back() << " 0) ";
+  }
+  auto se = gauges(tc, 2, 1.5 * dx, list.str());
+  se.measure(ps);
+  // Fit eta = m + a sin(kx) + b cos(kx); the gauges are evenly spread over one wavelength.
+  double mean = 0, a = 0, b = 0;
+  for (std::size_t g = 0; g < xs.size(); ++g) {
+    mean += se.level(g) / xs.size();
+    a += 2 * se.level(g) * std::sin(k * xs[g]) / xs.size();
+    b += 2 * se.level(g) * std::cos(k * xs[g]) / xs.size();
+  }
+  const double amplitude = std::hypot(a, b);
+  EXPECT_NEAR(amplitude / A, 1.0, 0.03) << "fitted amplitude " << amplitude;
+  std::cout << "[ sine   ] amplitude " << amplitude / A << " A, mean level " << (mean - d) / dx
+            << " dx off\n";
+  EXPECT_NEAR(mean, d, dx / 4);
 }
 
 TEST(SurfaceElevation, DryGaugeReadsTheBedAndADropIsNotWater) {
