@@ -25,41 +25,13 @@
 
 #include "core/Error.hpp"
 #include "io/TimeFolderWriter.hpp"
+#include "io/XmlText.hpp"
 
 namespace sph {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string numberText(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
-}
-
-std::string xmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // A one-component point array holding a copy of v.
 template <class Array, class T>

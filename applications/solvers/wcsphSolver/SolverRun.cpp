@@ -160,7 +160,6 @@ int runSolver(const ArgList& args) {
     state.time = t;
     state.timeIndex = index;
     state.deltaT = nextDt;
-    state.removedParticles += 0;
     ps.time = t;
     ps.timeIndex = index;
     writeTimeFolder(cd.timePath(name), ps, {{runStateFile, runStateText(state, name)}});

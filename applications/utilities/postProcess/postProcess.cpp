@@ -37,11 +37,11 @@ int postProcess(const ArgList& args) {
   Dictionary all;
   all.setDict("functions", list);
 
-  const ParticleStore ps0 = readParticleFile(cd.timePath(times.front().name) / "particles.h5");
-  FunctionObjectContext ctx{cd.root(), times.front().name, phys.rho0, 0, 7, ps0.h, ps0.dimension, phys.nu};
+  ParticleStore ps = readParticleFile(cd.timePath(times.front().name) / "particles.h5");  // h, dimension
+  FunctionObjectContext ctx{cd.root(), times.front().name, phys.rho0, 0, 7, ps.h, ps.dimension, phys.nu};
   auto functions = FunctionObject::readAll(all, ctx);
   for (const auto& t : times) {
-    const ParticleStore ps = readParticleFile(cd.timePath(t.name) / "particles.h5");
+    if (&t != &times.front()) ps = readParticleFile(cd.timePath(t.name) / "particles.h5");
     for (auto& f : functions) f->step(ps, t.value);
     std::cout << "Time = " << t.name << ": " << ps.size() << " particles" << std::endl;
   }

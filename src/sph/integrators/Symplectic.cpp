@@ -4,11 +4,12 @@
 #include <cmath>
 
 #include "sph/CellList.hpp"
+#include "sph/integrators/ScratchArrays.hpp"
 
 namespace sph {
 
 void Symplectic::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate& evaluate) {
-  x0_.clear();  // scratch not live during the first evaluation
+  x0_.clear();    // scratch not live during the first evaluation
   evaluate(0.0);  // a^n, D^n
   const std::size_t n = ps.size();
   x0_.resize(n);
@@ -92,16 +93,7 @@ void Symplectic::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate
 }
 
 void Symplectic::restore(ParticleStore& ps) const {
-  const std::size_t n = std::min(ps.size(), x0_.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    ps.x[i] = x0_[i];
-    ps.y[i] = y0_[i];
-    ps.z[i] = z0_[i];
-    ps.vx[i] = vx0_[i];
-    ps.vy[i] = vy0_[i];
-    ps.vz[i] = vz0_[i];
-    ps.rho[i] = rho0n_[i];
-  }
+  restoreState(ps, x0_, y0_, z0_, vx0_, vy0_, vz0_, rho0n_);
 }
 
 void Symplectic::reorder(const CellList& cells) {

@@ -73,18 +73,7 @@ void Verlet::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate& ev
   stepDisplacement_ = std::sqrt(maxD2);
 }
 
-void Verlet::restore(ParticleStore& ps) const {
-  const std::size_t n = std::min(ps.size(), x0_.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    ps.x[i] = x0_[i];
-    ps.y[i] = y0_[i];
-    ps.z[i] = z0_[i];
-    ps.vx[i] = vxm_[i];
-    ps.vy[i] = vym_[i];
-    ps.vz[i] = vzm_[i];
-    ps.rho[i] = rhom_[i];
-  }
-}
+void Verlet::restore(ParticleStore& ps) const { restoreState(ps, x0_, y0_, z0_, vxm_, vym_, vzm_, rhom_); }
 
 void Verlet::reorder(const CellList& cells) {
   const std::size_t n = cells.order().size();

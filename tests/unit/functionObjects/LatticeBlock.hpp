@@ -4,6 +4,8 @@
 #include <cmath>
 #include <functional>
 
+#include "../core/TempCase.hpp"
+#include "functionObjects/FunctionObject.hpp"
 #include "particles/ParticleStore.hpp"
 
 namespace sph::test {
@@ -25,6 +27,16 @@ inline void addBlock(ParticleStore& ps, const Vec3& min, const Vec3& max, double
         if (keep && !keep(x, y, z)) continue;
         ps.push_back(x, y, z, 0, 0, 0, rho0, 0, m, ps.size(), type, 0);
       }
+}
+
+// The context a function object under test gets: output below the temporary case, time 0.
+inline FunctionObjectContext context(const TempCase& tc, int dim, double h) {
+  FunctionObjectContext ctx;
+  ctx.caseRoot = tc.dir();
+  ctx.startTimeName = "0";
+  ctx.h = h;
+  ctx.dimension = dim;
+  return ctx;
 }
 
 }  // namespace sph::test

@@ -16,18 +16,10 @@
 
 using namespace sph;
 using sph::test::addBlock;
+using sph::test::context;
 using sph::test::TempCase;
 
 namespace {
-
-FunctionObjectContext context(const TempCase& tc, int dim, double h) {
-  FunctionObjectContext ctx;
-  ctx.caseRoot = tc.dir();
-  ctx.startTimeName = "0";
-  ctx.h = h;
-  ctx.dimension = dim;
-  return ctx;
-}
 
 Dictionary probesDict(const std::string& locations, const std::string& fields = "(p U)") {
   return Dictionary::parse("type probes; fields " + fields + "; probeLocations (" + locations + ");");

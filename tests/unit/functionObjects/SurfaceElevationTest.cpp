@@ -15,18 +15,10 @@
 
 using namespace sph;
 using sph::test::addBlock;
+using sph::test::context;
 using sph::test::TempCase;
 
 namespace {
-
-FunctionObjectContext context(const TempCase& tc, int dim, double h) {
-  FunctionObjectContext ctx;
-  ctx.caseRoot = tc.dir();
-  ctx.startTimeName = "0";
-  ctx.h = h;
-  ctx.dimension = dim;
-  return ctx;
-}
 
 SurfaceElevation gauges(const TempCase& tc, int dim, double h, const std::string& list,
                         const std::string& extra = "") {
