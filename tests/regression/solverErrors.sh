@@ -27,6 +27,10 @@ expectError "model not built yet" "turbulence" "none"
 sed -i 's/^endTime .*/endTime -1/' system/controlDict
 expectError "missing semicolon in controlDict" "controlDict" ";"
 sed -i 's/^endTime .*/endTime 1;/' system/controlDict
+cp system/controlDict controlDict.good
+sed -i 's/^functions/functions\n{\n    wall { type forces; patches (tnak); }\n}\nunusedFunctions/' system/controlDict
+expectError "unknown forces patch" "controlDict:" "patches" "tnak" "valid: tank column"
+cp controlDict.good system/controlDict
 rm -rf 0
 expectError "no start time folder" "setupCase"
 echo "solverErrors: OK"

@@ -14,6 +14,8 @@ Forces::Forces(const std::string& name, const Dictionary& dict, const FunctionOb
     : FunctionObject(name, dict, ctx), h_(ctx.h), nu_(ctx.nu), dimension_(ctx.dimension) {
   if (!(h_ > 0)) dict.error("type", "forces needs the smoothing length h of the run");
   patches_ = dict.getWordList("patches");
+  patchesFile_ = dict.file();
+  patchesLine_ = dict.lineOf("patches");
   if (patches_.empty()) dict.error("patches", "expected the names of boundary groups, e.g. (obstacle)");
   cofr_ = dict.getVectorOr("CofR", cofr_);
   if (const Dictionary* r = dict.isDict("region") ? dict.subDictPtr("region") : nullptr) {
@@ -43,8 +45,9 @@ void Forces::computeDim(const ParticleStore& ps) {
   for (const auto& p : patches_) {
     const auto it = std::find(ps.groupNames.begin(), ps.groupNames.end(), p);
     if (it == ps.groupNames.end())
-      throw FatalError("forces '" + name() + "': no particle group '" + p +
-                       "'; groups: " + joinNames(ps.groupNames));
+      throw FatalIOError(
+          patchesFile_, patchesLine_, "patches",
+          "forces '" + name() + "': no particle group '" + p + "'; valid: " + joinNames(ps.groupNames));
     wanted[std::size_t(it - ps.groupNames.begin())] = 1;
   }
   const double sup = 2 * h_;

@@ -43,6 +43,8 @@ class Forces : public FunctionObject {
   void writeRow(std::ofstream& os, double time, const Vec3& p, const Vec3& v);
 
   std::vector<std::string> patches_;
+  std::string patchesFile_;  // where `patches` was given, for the message of an unknown group
+  int patchesLine_ = 0;
   bool hasRegion_ = false;
   Vec3 regionMin_, regionMax_, cofr_{0, 0, 0};
   double h_ = 0, nu_ = 1e-6;
