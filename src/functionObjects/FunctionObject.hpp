@@ -13,6 +13,7 @@
 
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
+#include "parallel/Communicator.hpp"
 #include "particles/ParticleStore.hpp"
 
 namespace sph {
@@ -23,6 +24,9 @@ struct FunctionObjectContext {
   double rho0 = 1000, c0 = 0, gamma = 7, h = 0;
   int dimension = 3;
   double nu = 1e-6;  // laminar kinematic viscosity [m2/s] (viscous forces)
+  // The run's processes (MPI): each samples its owned particles (ghosts as neighbours), the
+  // results are reduced over all, and process 0 writes. nullptr: serial.
+  const Communicator* comm = nullptr;
 };
 
 class FunctionObject {
@@ -47,6 +51,15 @@ class FunctionObject {
   virtual void sample(const ParticleStore& ps, double time) = 0;
   // postProcessing/NAME/<startTime>/ (created on first use).
   std::filesystem::path outputDir() const;
+  // Whether this process writes the files (process 0, or a serial run).
+  bool writes() const { return !ctx_.comm || ctx_.comm->master(); }
+  // Sums over the run's processes, in place (nothing in a serial run).
+  void sumAll(double* v, int n) const {
+    if (ctx_.comm) ctx_.comm->sumAll(v, n);
+  }
+  std::vector<double> gatherAll(const std::vector<double>& v) const {
+    return ctx_.comm ? ctx_.comm->allGatherv(v) : v;
+  }
   const FunctionObjectContext& context() const { return ctx_; }
 
  private:

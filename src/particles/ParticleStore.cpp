@@ -7,16 +7,6 @@
 namespace sph {
 
 namespace {
-// Applies f to every per-particle array of the store (standard and optional).
-template <class Store, class F>
-void forEachArray(Store& s, std::map<std::string, std::vector<real>>& fields, F&& f) {
-  f(s.x); f(s.y); f(s.z);
-  f(s.vx); f(s.vy); f(s.vz);
-  f(s.rho); f(s.p); f(s.mass);
-  f(s.id); f(s.type); f(s.group);
-  for (auto& [name, v] : fields) f(v);
-}
-
 template <class T>
 void permuteVector(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
   std::vector<T> out(order.size());
@@ -26,11 +16,11 @@ void permuteVector(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
 }  // namespace
 
 void ParticleStore::resize(std::size_t n) {
-  forEachArray(*this, fields_, [n](auto& v) { v.resize(n); });
+  forEachArray([n](auto& v) { v.resize(n); });
 }
 
 void ParticleStore::reserve(std::size_t n) {
-  forEachArray(*this, fields_, [n](auto& v) { v.reserve(n); });
+  forEachArray([n](auto& v) { v.reserve(n); });
 }
 
 void ParticleStore::push_back(double px, double py, double pz, real ux, real uy, real uz,
@@ -62,7 +52,7 @@ const std::vector<real>& ParticleStore::field(const std::string& name) const {
 }
 
 void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
-  forEachArray(*this, fields_, [&order](auto& v) { permuteVector(v, order); });
+  forEachArray([&order](auto& v) { permuteVector(v, order); });
 }
 
 std::size_t ParticleStore::eraseFlagged(const std::vector<std::uint8_t>& flag) {

@@ -28,7 +28,16 @@ class ParticleStore {
   double time = 0;
   std::int64_t timeIndex = 0;
 
+  // Halo copies of other processes' particles (MPI runs, DESIGN §6) are the last `ghosts`
+  // entries: read as neighbours, never advanced, checked or written.
+  std::size_t ghosts = 0;
+
   std::size_t size() const { return x.size(); }
+  std::size_t owned() const { return x.size() - ghosts; }
+  void dropGhosts() {
+    resize(owned());
+    ghosts = 0;
+  }
   void resize(std::size_t n);
   void reserve(std::size_t n);
   void clear() { resize(0); }
@@ -53,6 +62,18 @@ class ParticleStore {
   // Appends particles [begin, end) of another store (fields must match).
   void append(const ParticleStore& other, std::size_t begin, std::size_t end);
   void append(const ParticleStore& other) { append(other, 0, other.size()); }
+
+  // Applies f to every per-particle array, standard then optional (for packing and sorting).
+  template <class F>
+  void forEachArray(F&& f) {
+    f(x), f(y), f(z), f(vx), f(vy), f(vz), f(rho), f(p), f(mass), f(id), f(type), f(group);
+    for (auto& [name, v] : fields_) f(v);
+  }
+  template <class F>
+  void forEachArray(F&& f) const {
+    f(x), f(y), f(z), f(vx), f(vy), f(vz), f(rho), f(p), f(mass), f(id), f(type), f(group);
+    for (const auto& [name, v] : fields_) f(v);
+  }
 
   std::uint16_t groupIndex(const std::string& name);  // adds the name if new
   std::uint64_t maxId() const;                        // 0 when empty

@@ -89,9 +89,11 @@ void CellList::build(const ParticleStore& ps, int dim, double cellSize) {
                            std::size_t(cx));
   }
 
-  // Stable counting sort.
+  // Stable counting sort, owned particles and ghosts (the store's last ps.ghosts) apart, so
+  // that ghosts stay the last block of the store.
+  const std::size_t nOwned = ps.owned();
   cellStart_.assign(cells + 1, 0);
-  for (std::size_t i = 0; i < np; ++i) ++cellStart_[key[i] + 1];
+  for (std::size_t i = 0; i < nOwned; ++i) ++cellStart_[key[i] + 1];
   occupied_.clear();
   for (std::size_t c = 0; c < cells; ++c) {
     if (cellStart_[c + 1]) occupied_.push_back(std::uint32_t(c));
@@ -100,8 +102,18 @@ void CellList::build(const ParticleStore& ps, int dim, double cellSize) {
   order_.resize(np);
   {
     std::vector<std::uint32_t> next(cellStart_.begin(), cellStart_.end() - 1);
-    for (std::size_t i = 0; i < np; ++i) order_[next[key[i]]++] = std::uint32_t(i);
+    for (std::size_t i = 0; i < nOwned; ++i) order_[next[key[i]]++] = std::uint32_t(i);
   }
+  numParticles_ = np;
+  hasGhosts_ = np > nOwned;
+  ghostStart_.clear();
+  if (!hasGhosts_) return;
+  ghostStart_.assign(cells + 1, 0);
+  ghostStart_[0] = std::uint32_t(nOwned);
+  for (std::size_t i = nOwned; i < np; ++i) ++ghostStart_[key[i] + 1];
+  for (std::size_t c = 0; c < cells; ++c) ghostStart_[c + 1] += ghostStart_[c];
+  std::vector<std::uint32_t> next(ghostStart_.begin(), ghostStart_.end() - 1);
+  for (std::size_t i = nOwned; i < np; ++i) order_[next[key[i]]++] = std::uint32_t(i);
 }
 
 void CellList::reorder(ParticleStore& ps) {

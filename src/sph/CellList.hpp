@@ -11,6 +11,10 @@
 // in each direction, so j lies in one of i's ranges. With cells of 2h + s this holds until
 // some particle has moved s/2 since the build (the scheme tracks that bound and re-sorts).
 //
+// Ghosts (the store's last ps.ghosts entries, MPI halo copies) are sorted as a block of their
+// own after the owned particles: occupiedCells() and begin()/end() cover owned particles
+// only (the ones whose rates are computed), and forEachRange() also emits each row's ghosts.
+//
 // Periodic boundaries (later): forEachRange is the one place to wrap a row at the grid edge;
 // it would emit the wrapped part as a further range with its image shift.
 #include <array>
@@ -40,9 +44,9 @@ class CellList {
   double cellSize() const { return L_; }
   const std::array<double, 3>& origin() const { return origin_; }
   const std::array<int, 3>& gridSize() const { return n_; }  // cells in x, y, z (2D: y = 1)
-  std::size_t numParticles() const { return cellStart_.empty() ? 0 : cellStart_.back(); }
+  std::size_t numParticles() const { return numParticles_; }
 
-  // Occupied cells, ascending.
+  // Cells holding owned particles, ascending.
   const std::vector<std::uint32_t>& occupiedCells() const { return occupied_; }
   std::uint32_t begin(std::uint32_t cell) const { return cellStart_[cell]; }
   std::uint32_t end(std::uint32_t cell) const { return cellStart_[cell + 1]; }
@@ -61,7 +65,10 @@ class CellList {
   double L_ = 1, invL_ = 1;
   std::array<double, 3> origin_{0, 0, 0};
   std::array<int, 3> n_{1, 1, 1};
-  std::vector<std::uint32_t> cellStart_;  // size cells + 1
+  std::vector<std::uint32_t> cellStart_;   // size cells + 1 (owned particles)
+  std::vector<std::uint32_t> ghostStart_;  // the same for ghosts, offset by the owned count
+  std::size_t numParticles_ = 0;
+  bool hasGhosts_ = false;
   std::vector<std::uint32_t> key_, order_, occupied_;
   // Reorder buffers, kept to avoid reallocation.
   std::vector<double> bufD_;
@@ -97,6 +104,10 @@ void CellList::forEachRange(std::uint32_t cell, F&& f) const {
       const std::size_t row = (std::size_t(z) * std::size_t(n_[1]) + std::size_t(y)) * std::size_t(n_[0]);
       const std::uint32_t b = cellStart_[row + std::size_t(x0)], e = cellStart_[row + std::size_t(x1) + 1];
       if (b < e) f(b, e);
+      if (hasGhosts_) {
+        const std::uint32_t gb = ghostStart_[row + std::size_t(x0)], ge = ghostStart_[row + std::size_t(x1) + 1];
+        if (gb < ge) f(gb, ge);
+      }
     }
 }
 

@@ -13,6 +13,7 @@
 namespace sph {
 
 class CellList;
+class GhostExchange;
 
 // Rates per particle, in store order: acceleration (fluid, gravity included; zero for
 // boundary particles) and density rate (all particles).
@@ -49,8 +50,10 @@ class ForceModel {
   virtual ~ForceModel() = default;
   // Pressure from density (Eq. 10) for every particle, boundary pressure (modified DBC,
   // Eq. 13-15), then continuity (Eq. 11) and momentum (Eq. 12) over the cell list, which
-  // must match the store's order. Writes ps.p and rates.
-  virtual ForceStats compute(ParticleStore& ps, const CellList& cells, Rates& rates) = 0;
+  // must match the store's order. Writes ps.p and the rates of owned particles; with a
+  // decomposition, ghosts' boundary pressures come from their owners (halo, between passes).
+  virtual ForceStats compute(ParticleStore& ps, const CellList& cells, Rates& rates,
+                             GhostExchange* halo = nullptr) = 0;
 };
 
 }  // namespace sph

@@ -27,6 +27,7 @@
 #include "sph/AlignedAllocator.hpp"
 #include "sph/CellList.hpp"
 #include "sph/ForceModel.hpp"
+#include "sph/GhostExchange.hpp"
 #include "sph/SimdMath.hpp"
 
 namespace sph {
@@ -54,7 +55,7 @@ class Interactions final : public ForceModel {
   explicit Interactions(const PairParams& prm)
       : prm_(prm), ker_(prm.h), visc_(prm), diff_(prm), dbc_(prm), mdbc_(prm) {}
 
-  ForceStats compute(ParticleStore& ps, const CellList& cells, Rates& rates) override {
+  ForceStats compute(ParticleStore& ps, const CellList& cells, Rates& rates, GhostExchange* halo) override {
     const std::size_t n = ps.size();
     rates.resize(n);
     V_.resize(n);
@@ -75,9 +76,9 @@ class Interactions final : public ForceModel {
     }
     ForceStats st;
     if (prm_.modifiedDBC)
-      boundaryPass(ps, cells, rates, mdbc_, st);
+      boundaryPass(ps, cells, rates, mdbc_, st, halo);
     else
-      boundaryPass(ps, cells, rates, dbc_, st);
+      boundaryPass(ps, cells, rates, dbc_, st, halo);
     fluidPass(ps, cells, rates, st);
     return st;
   }
@@ -178,7 +179,8 @@ class Interactions final : public ForceModel {
   }
 
   template <class Bnd>
-  void boundaryPass(ParticleStore& ps, const CellList& cells, Rates& rates, const Bnd& bnd, ForceStats& st) {
+  void boundaryPass(ParticleStore& ps, const CellList& cells, Rates& rates, const Bnd& bnd, ForceStats& st,
+                    GhostExchange* halo) {
     const auto& occ = cells.occupiedCells();
     const std::uint8_t* type = ps.type.data();
     const double *px = ps.x.data(), *py = ps.y.data(), *pz = ps.z.data();
@@ -250,20 +252,23 @@ class Interactions final : public ForceModel {
       real* V = V_.data();
       real* rhoW = ps.rho.data();
       const real* m = ps.mass.data();
-      const std::size_t np = ps.size();
+      const std::size_t nOwned = ps.owned(), np = ps.size();
       const bool resetDensity = prm_.wallDensityFromPressure;
       const TaitEOS eos = prm_.eos;
 #pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < np; ++i)
+      for (std::size_t i = 0; i < nOwned; ++i)
         if (type[i] != 0) {
           pw[i] = pNew[i];
           // The wall's density follows its pressure (Eq. 10 inverted, not below rho0), so
           // p'_k of Eq. 13 is the previous p_k plus this step's compression, not a sum of
           // every earlier impact.
-          if (resetDensity) {
-            rhoW[i] = real(std::max(eos.rho0, eos.density(std::max(double(pw[i]), 0.0))));
-            V[i] = m[i] / rhoW[i];
-          }
+          if (resetDensity) rhoW[i] = real(std::max(eos.rho0, eos.density(std::max(double(pw[i]), 0.0))));
+        }
+      if (halo) halo->updatePressure(ps);  // ghosts' wall pressures from their owners
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < np; ++i)
+        if (type[i] != 0) {
+          if (resetDensity) V[i] = m[i] / rhoW[i];
           P[i] = pw[i] / (rhoW[i] * rhoW[i]);
         }
     }

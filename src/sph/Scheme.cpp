@@ -90,12 +90,29 @@ void Scheme::eosAll(ParticleStore& ps, bool fluidOnly) {
     if (!fluidOnly || type[i] == 0) p[i] = real(eos.pressure(rho[i]));
 }
 
-void Scheme::ensureNeighbours(ParticleStore& ps, double extra) {
+double Scheme::maxAll(double v) {
+  if (!halo_) return v;
+  const auto t0 = Clock::now();
+  halo_->maxAll(&v, 1);
+  timings_.communication += seconds(t0, Clock::now());
+  return v;
+}
+
+void Scheme::ensureNeighbours(ParticleStore& ps, double extra, bool stepStart) {
   // Safe while no particle can have moved half the skin since the sort (see CellList.hpp).
   if (!needSort_ && cells_.numParticles() == ps.size() && dispSinceSort_ + extra <= 0.5 * prm_.skin) return;
+  if (halo_ && stepStart) {
+    // Migration and a new halo plan: only where no integrator scratch is live.
+    const auto t0 = Clock::now();
+    ps.dropGhosts();
+    removeOutside(ps);  // fluid the last step counted outside the domain
+    halo_->rebuild(ps, haloWidth());
+    timings_.communication += seconds(t0, Clock::now());
+  }
   const auto t0 = Clock::now();
   cells_.build(ps, settings_.dimension, 2.0 * prm_.h + prm_.skin);
   cells_.reorder(ps);
+  if (halo_) halo_->reorder(cells_.order());
   integrator_->reorder(cells_);
   needSort_ = false;
   dispSinceSort_ = 0;
@@ -104,10 +121,18 @@ void Scheme::ensureNeighbours(ParticleStore& ps, double extra) {
 }
 
 ForceStats Scheme::evaluateForces(ParticleStore& ps) {
-  ensureNeighbours(ps, 0.0);
+  ensureNeighbours(ps, 0.0, true);
+  if (halo_) {
+    const auto t0 = Clock::now();
+    halo_->updateKinematics(ps);
+    timings_.communication += seconds(t0, Clock::now());
+  }
+  const double commBefore = halo_ ? halo_->seconds() : 0;
   const auto t0 = Clock::now();
-  const ForceStats st = forces_->compute(ps, cells_, rates_);
-  timings_.forces += seconds(t0, Clock::now());
+  const ForceStats st = forces_->compute(ps, cells_, rates_, halo_);
+  const double comm = halo_ ? halo_->seconds() - commBefore : 0;
+  timings_.forces += seconds(t0, Clock::now()) - comm;
+  timings_.communication += comm;
   ++timings_.evaluations;
   return st;
 }
@@ -138,22 +163,23 @@ void Scheme::initialise(ParticleStore& ps) {
                          std::to_string(ps.id[i]) + ")");
   needSort_ = true;
   eosAll(ps, false);
+  ensureNeighbours(ps, 0.0, true);  // with a halo: migration and ghosts first
   // One evaluation for the first dt; it may set wall densities from their pressure (modified
   // DBC), which the first step does itself: keep the state as given, so a restart steps from
   // exactly what was written.
   std::vector<real> rhoGiven = ps.rho;
-  const ForceStats st = evaluateForces(ps);  // sorts ps: rhoGiven follows below
-  cells_.reorder(rhoGiven, rhoBuffer_);
+  const ForceStats st = evaluateForces(ps);
   ps.rho.swap(rhoGiven);
-  stableDt_ = deltaTLimit(st);
+  stableDt_ = -maxAll(-deltaTLimit(st));
   integrator_->reset(ps);
   lastRemoved_ = 0;
   initialised_ = true;
 }
 
-void Scheme::checkState(ParticleStore& ps, double t) {
-  // One pass: the blow-up check, fluid leaving the domain (counted), fluid pressure (Eq. 10).
-  const std::size_t n = ps.size();
+std::size_t Scheme::checkState(ParticleStore& ps) {
+  // One pass over owned particles: the blow-up check, fluid leaving the domain (counted),
+  // fluid pressure (Eq. 10).
+  const std::size_t n = ps.owned();
   const double rmin = settings_.rhoMinFactor * settings_.rho0, rmax = settings_.rhoMaxFactor * settings_.rho0;
   const double *x = ps.x.data(), *y = ps.y.data(), *z = ps.z.data();
   const real *vx = ps.vx.data(), *vy = ps.vy.data(), *vz = ps.vz.data(), *rho = ps.rho.data();
@@ -163,7 +189,7 @@ void Scheme::checkState(ParticleStore& ps, double t) {
   const auto& lo = settings_.domainMin;
   const auto& hi = settings_.domainMax;
   const bool threeD = settings_.dimension == 3;
-  std::size_t bad = n, outside = 0;
+  std::size_t bad = ps.size(), outside = 0;
 #pragma omp parallel for schedule(static) reduction(min : bad) reduction(+ : outside)
   for (std::size_t i = 0; i < n; ++i) {
     const double s = x[i] + y[i] + z[i] + double(vx[i]) + double(vy[i]) + double(vz[i]);
@@ -176,16 +202,27 @@ void Scheme::checkState(ParticleStore& ps, double t) {
     }
   }
   outsideCount_ = outside;
-  if (bad == n) return;
+  return bad;
+}
+
+void Scheme::reportBlowUp(ParticleStore& ps, double t, std::size_t bad) {
+  const double rmin = settings_.rhoMinFactor * settings_.rho0, rmax = settings_.rhoMaxFactor * settings_.rho0;
   std::ostringstream os;
   os.precision(8);
-  const std::size_t i = bad;
-  const std::array<double, 3> pos{x[i], y[i], z[i]};
-  os << "Particle blow-up at step " << stepIndex_ + 1 << " (t = " << t << " s): " << typeName(ps.type[i])
-     << " particle id " << ps.id[i] << " at (" << pos[0] << ' ' << pos[1] << ' ' << pos[2] << ") velocity ("
-     << vx[i] << ' ' << vy[i] << ' ' << vz[i] << ") density " << rho[i] << " (bounds [" << rmin << ", "
-     << rmax << "]). The particles are left in the state at t = " << t - dtLast_ << " s.";
-  const std::uint64_t id = ps.id[i];
+  std::uint64_t id = 0;
+  std::array<double, 3> pos{0, 0, 0};
+  if (bad < ps.size()) {
+    const std::size_t i = bad;
+    pos = {ps.x[i], ps.y[i], ps.z[i]};
+    id = ps.id[i];
+    os << "Particle blow-up at step " << stepIndex_ + 1 << " (t = " << t << " s): " << typeName(ps.type[i])
+       << " particle id " << id << " at (" << pos[0] << ' ' << pos[1] << ' ' << pos[2] << ") velocity ("
+       << ps.vx[i] << ' ' << ps.vy[i] << ' ' << ps.vz[i] << ") density " << ps.rho[i] << " (bounds [" << rmin
+       << ", " << rmax << "]).";
+  } else {
+    os << "Particle blow-up at step " << stepIndex_ + 1 << " (t = " << t << " s) on another process.";
+  }
+  os << " The particles are left in the state at t = " << t - dtLast_ << " s.";
   integrator_->restore(ps);
   eosAll(ps, false);
   needSort_ = true;
@@ -193,10 +230,19 @@ void Scheme::checkState(ParticleStore& ps, double t) {
   throw ParticleBlowUp(os.str(), id, pos, stepIndex_ + 1);
 }
 
+void Scheme::updateGhosts(ParticleStore& ps) {
+  if (!halo_) return;
+  const auto t0 = Clock::now();
+  halo_->updateKinematics(ps);
+  halo_->updatePressure(ps);
+  timings_.communication += seconds(t0, Clock::now());
+}
+
 void Scheme::removeOutside(ParticleStore& ps) {
-  lastRemoved_ = 0;
   if (outsideCount_ == 0) return;  // counted by checkState
-  const std::size_t n = ps.size();
+  outsideCount_ = 0;
+  needSort_ = true;
+  const std::size_t n = ps.owned();
   const auto& lo = settings_.domainMin;
   const auto& hi = settings_.domainMax;
   const bool threeD = settings_.dimension == 3;
@@ -223,20 +269,49 @@ double Scheme::step(ParticleStore& ps, double t, double dt) {
   if (!(dt > 0) || !std::isfinite(dt)) throw FatalError("Scheme::step: bad time step " + std::to_string(dt));
   const auto t0 = Clock::now();
   const double nsBefore = timings_.neighbourSearch, fBefore = timings_.forces;
+  const double cBefore = timings_.communication;
+  lastRemoved_ = 0;
+  if (halo_) {
+    // Re-sort (and migrate) now if the mid-step evaluation could need it: no particle moves
+    // more than dt/2 max|v| before it.
+    double v2 = 0;
+    for (std::size_t i = 0; i < ps.owned(); ++i)
+      v2 = std::max(v2, double(ps.vx[i]) * ps.vx[i] + double(ps.vy[i]) * ps.vy[i] + double(ps.vz[i]) * ps.vz[i]);
+    double flags[2] = {needSort_ ? 1.0 : 0.0, std::sqrt(v2)};
+    const auto c0 = Clock::now();
+    halo_->maxAll(flags, 2);
+    timings_.communication += seconds(c0, Clock::now());
+    if (flags[0] > 0 || dispSinceSort_ + 0.5 * dt * flags[1] > 0.5 * prm_.skin) needSort_ = true;
+  }
   double limit = std::numeric_limits<double>::infinity();
   dtLast_ = dt;
+  int evaluation = 0;
   integrator_->step(ps, rates_, dt, [&](double extra) {
-    ensureNeighbours(ps, extra);
+    ensureNeighbours(ps, extra, evaluation++ == 0);
     limit = std::min(limit, deltaTLimit(evaluateForces(ps)));
   });
-  dispSinceSort_ += integrator_->stepDisplacement();
-  checkState(ps, t + dt);  // also fluid pressure from density
-  removeOutside(ps);
+  const std::size_t bad = checkState(ps);  // also fluid pressure from density
+  double disp = integrator_->stepDisplacement();
+  if (halo_) {
+    double v[4] = {disp, -limit, bad < ps.size() ? 1.0 : 0.0, outsideCount_ ? 1.0 : 0.0};
+    const auto c0 = Clock::now();
+    halo_->maxAll(v, 4);
+    timings_.communication += seconds(c0, Clock::now());
+    disp = v[0];
+    limit = -v[1];
+    if (v[2] > 0) reportBlowUp(ps, t + dt, bad);
+    if (v[3] > 0) needSort_ = true;
+  } else if (bad < ps.size()) {
+    reportBlowUp(ps, t + dt, bad);
+  }
+  dispSinceSort_ += disp;
+  if (!halo_) removeOutside(ps);  // decomposed: at the next step's re-sort, with the new halo
   ++stepIndex_;
   ++timings_.steps;
-  timings_.particleSteps += ps.size();
+  timings_.particleSteps += ps.owned();
   const double all = seconds(t0, Clock::now());
-  timings_.integration += all - (timings_.neighbourSearch - nsBefore) - (timings_.forces - fBefore);
+  timings_.integration += all - (timings_.neighbourSearch - nsBefore) - (timings_.forces - fBefore) -
+                          (timings_.communication - cBefore);
   stableDt_ = limit;
   return limit;
 }

@@ -13,6 +13,11 @@
 // velocity the caller stores in vx, vy, vz before each step. If the caller moves or adds
 // particles itself, it calls invalidateNeighbours().
 //
+// MPI runs (DESIGN §6): setHalo() before initialise(). The store then holds this process's
+// particles followed by ghosts (ps.ghosts); only owned particles are advanced and checked.
+// Re-sorts happen at the start of a step, together with migration and a new halo plan, and
+// every process takes the same decisions (dt, re-sort, blow-up) from global reductions.
+//
 // Blow-up: after each step every particle is checked (finite position, velocity, density;
 // density within [rhoMinFactor, rhoMaxFactor] rho0). On failure the store is put back to the
 // state at the start of the failing step (kept anyway by the integrator, so no extra copy)
@@ -25,6 +30,7 @@
 #include "particles/ParticleStore.hpp"
 #include "sph/CellList.hpp"
 #include "sph/ForceModel.hpp"
+#include "sph/GhostExchange.hpp"
 #include "sph/ParticleBlowUp.hpp"
 #include "sph/SchemeSettings.hpp"
 #include "sph/integrators/Integrator.hpp"
@@ -36,8 +42,9 @@ struct SchemeTimings {
   double neighbourSearch = 0;  // cell build and re-sorting the store
   double forces = 0;           // EOS, boundary pressure, pair loops
   double integration = 0;      // updates, checks, removal (the rest of step())
+  double communication = 0;    // halo updates, migration, reductions (MPI runs)
   std::uint64_t steps = 0, particleSteps = 0, evaluations = 0, sorts = 0;
-  double total() const { return neighbourSearch + forces + integration; }
+  double total() const { return neighbourSearch + forces + integration + communication; }
   double nsPerParticleStep() const { return particleSteps ? 1e9 * total() / double(particleSteps) : 0; }
 };
 
@@ -70,6 +77,13 @@ class Scheme {
   const Rates& rates() const { return rates_; }
   const CellList& cellList() const { return cells_; }
   void invalidateNeighbours() { needSort_ = true; }
+  // Decomposed run: the halo that connects this process to the others (not owned).
+  void setHalo(GhostExchange* halo) { halo_ = halo; }
+  // Decomposed run: ghosts take their owners' current state (for function objects after a
+  // step). Collective: every process calls it.
+  void updateGhosts(ParticleStore& ps);
+  // Halo width: kernel support plus the cell list's skin.
+  double haloWidth() const { return 2.0 * prm_.h + prm_.skin; }
 
   // One force evaluation of the current state (re-sorting if needed): for tests, benchmarks.
   ForceStats evaluateForces(ParticleStore& ps);
@@ -77,8 +91,10 @@ class Scheme {
   double deltaTLimit(const ForceStats& st) const;
 
  private:
-  void ensureNeighbours(ParticleStore& ps, double extraDisplacement);
-  void checkState(ParticleStore& ps, double t);
+  void ensureNeighbours(ParticleStore& ps, double extraDisplacement, bool stepStart);
+  std::size_t checkState(ParticleStore& ps);  // index of a bad particle, or ps.size()
+  void reportBlowUp(ParticleStore& ps, double t, std::size_t bad);
+  double maxAll(double v);
   void removeOutside(ParticleStore& ps);
   void eosAll(ParticleStore& ps, bool fluidOnly);
 
@@ -86,6 +102,7 @@ class Scheme {
   PairParams prm_;
   std::unique_ptr<ForceModel> forces_;
   std::unique_ptr<Integrator> integrator_;
+  GhostExchange* halo_ = nullptr;
   CellList cells_;
   Rates rates_;
   bool initialised_ = false, needSort_ = true;

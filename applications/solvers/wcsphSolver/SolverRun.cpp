@@ -21,6 +21,7 @@
 #include "io/ParticleFile.hpp"
 #include "io/RunState.hpp"
 #include "io/TimeFolderWriter.hpp"
+#include "parallel/MpiGhostExchange.hpp"
 #include "sph/ReadSchemeSettings.hpp"
 #include "sph/Scheme.hpp"
 
@@ -49,7 +50,7 @@ TimeEntry startFolder(const CaseDirectory& cd, const TimeControl& tc) {
 }
 
 // A run state for a folder written without one (the tallest column from the fluid's extent).
-RunState fallbackState(const ParticleStore& ps, const Dictionary* setupDict) {
+RunState fallbackState(const ParticleStore& ps, const Dictionary* setupDict, const Communicator& comm) {
   RunState s;
   s.time = ps.time;
   s.timeIndex = ps.timeIndex;
@@ -59,12 +60,18 @@ RunState fallbackState(const ParticleStore& ps, const Dictionary* setupDict) {
       zlo = std::min(zlo, ps.z[i]);
       zhi = std::max(zhi, ps.z[i]);
     }
+  double ext[2] = {-zlo, zhi};
+  comm.maxAll(ext, 2);
+  zlo = -ext[0], zhi = ext[1];
   s.Hmax = zhi >= zlo ? zhi - zlo + ps.dx : 0;
+  if (comm.parallel())
+    throw FatalError("The start time folder has no uniform/time (domain box): decompose a folder written by "
+                     "setupCase or wcsphSolver");
   domainBox(setupDict, ps, s.domainMin, s.domainMax);
   return s;
 }
 
-void printScheme(const SchemeSettings& s, std::size_t n, std::size_t nFluid) {
+void printScheme(const SchemeSettings& s, std::size_t n, std::size_t nFluid, const Communicator& comm) {
   std::cout << "Scheme: " << s.combinationName() << ", " << toName(s.boundary) << " walls";
   if (s.boundary == BoundaryType::modifiedDBC) std::cout << " (beta " << s.beta << ")";
   std::cout << ", " << toName(s.integrator) << " integration (CFL " << s.cflNumber << ")\n";
@@ -72,23 +79,33 @@ void printScheme(const SchemeSettings& s, std::size_t n, std::size_t nFluid) {
             << " kg/m3, nu = " << s.nu0 << " m2/s";
   if (s.viscosity == ViscosityType::artificial) std::cout << ", alpha = " << s.alpha;
   if (s.densityDiffusion != DensityDiffusionType::none) std::cout << ", delta = " << s.delta;
-  std::cout << "\n  " << n << " particles (" << nFluid << " fluid), " << omp_get_max_threads()
-            << " OpenMP threads (OMP_WAIT_POLICY "
+  std::cout << "\n  " << n << " particles (" << nFluid << " fluid), ";
+  if (comm.parallel()) std::cout << comm.size() << " MPI processes x ";
+  std::cout << omp_get_max_threads() << " OpenMP threads (OMP_WAIT_POLICY "
             << (std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "default") << ")\n";
 }
 
 void printReport(const SchemeTimings& t, double wall, double output, double functions, std::size_t n,
-                 std::size_t removed) {
+                 std::size_t removed, const Communicator& comm, const MpiGhostExchange* halo) {
   std::cout << "\nEnd of run: " << t.steps << " steps in " << formatDuration(wall) << " ("
             << std::setprecision(4) << wall << " s wall), " << n << " particles";
   if (removed) std::cout << ", " << removed << " fluid particles removed outside the domain";
   std::cout << "\n";
   if (t.steps == 0) return;
-  const double perPS = t.particleSteps ? 1e9 * wall / double(t.particleSteps) : 0;
+  const double particleSteps = double(comm.sum(t.particleSteps));
+  const double perPS = particleSteps > 0 ? 1e9 * wall / particleSteps : 0;
   std::cout << "  " << std::setprecision(4) << perPS << " ns per particle per step (whole loop; scheme alone "
-            << t.nsPerParticleStep() << " ns), " << t.evaluations << " force evaluations, " << t.sorts
-            << " re-sorts\n";
+            << comm.max(t.total()) * 1e9 / particleSteps << " ns), " << t.evaluations << " force evaluations, "
+            << t.sorts << " re-sorts\n";
+  if (halo) {
+    const double bytes = double(comm.sum(halo->bytesSent())) / double(comm.size()) / double(t.steps);
+    std::cout << "  " << comm.size() << " processes: " << std::setprecision(4) << perPS * comm.size()
+              << " ns x process per particle per step; halo and migration " << bytes / 1e3
+              << " kB sent per step per process (mean); " << comm.sum(halo->migrated())
+              << " particles migrated, " << halo->rebalances() << " re-balancings\n";
+  }
   const double other = std::max(0.0, wall - t.total() - output - functions);
+  std::cout << std::setprecision(4);
   auto line = [&](const char* what, double s) {
     std::cout << "  " << std::left << std::setw(18) << what << std::right << std::setw(10)
               << std::setprecision(4) << s << " s " << std::setw(6) << std::setprecision(3)
@@ -98,7 +115,7 @@ void printReport(const SchemeTimings& t, double wall, double output, double func
   line("neighbour search", t.neighbourSearch);
   line("forces", t.forces);
   line("integration", t.integration);
-  line("communication", 0.0);
+  line("communication", t.communication);
   line("function objects", functions);
   line("output", output);
   line("other", other);
@@ -106,25 +123,41 @@ void printReport(const SchemeTimings& t, double wall, double output, double func
 
 }  // namespace
 
-int runSolver(const ArgList& args) {
+int runSolver(const ArgList& args, const Communicator& comm) {
   const auto tStart = Clock::now();
   installStopHandlers();
+  std::streambuf* coutBuffer = std::cout.rdbuf();
+  std::ostringstream discarded;
+  if (!comm.master()) std::cout.rdbuf(discarded.rdbuf());  // one log: process 0's
+  struct RestoreCout {
+    std::streambuf* b;
+    ~RestoreCout() { std::cout.rdbuf(b); }
+  } restoreCout{coutBuffer};
   const CaseDirectory cd(args.caseDir());
+  // A decomposed run reads and writes processorN/ (DESIGN §6); dictionaries are the case's.
+  const CaseDirectory data(comm.parallel() ? cd.root() / ("processor" + std::to_string(comm.rank())) : cd.root());
+  if (comm.parallel() && !fs::is_directory(data.root()))
+    throw FatalError("No " + data.root().string() + ": run decomposeCase first (system/decomposeParDict)");
   const fs::path controlPath = cd.system("controlDict");
   const Dictionary control = Dictionary::read(controlPath);
   TimeControl tc(control);
-  if (const std::size_t n = removeStaleTemporaries(cd.root()))
-    std::cout << "Removed " << n << " temporary entries left by an interrupted writer\n";
+  if (comm.master())
+    if (const std::size_t n = removeStaleTemporaries(cd.root()))
+      std::cout << "Removed " << n << " temporary entries left by an interrupted writer\n";
+  comm.barrier();
 
-  const TimeEntry start = startFolder(cd, tc);
-  ParticleStore ps = readParticleFile(cd.timePath(start.name) / "particles.h5");
+  const TimeEntry start = startFolder(data, tc);
+  if (comm.min(start.value) != comm.max(start.value))
+    throw FatalError("The processor folders do not share their latest time (" + data.root().string() + ": " +
+                     start.name + "): reconstruct and decompose again");
+  ParticleStore ps = readParticleFile(data.timePath(start.name) / "particles.h5");
   std::optional<Dictionary> setupDict;
   if (fs::exists(cd.system("setupDict"))) setupDict = Dictionary::read(cd.system("setupDict"));
-  const auto saved = readRunState(cd.timePath(start.name));
-  RunState state = saved ? *saved : fallbackState(ps, setupDict ? &*setupDict : nullptr);
+  const auto saved = readRunState(data.timePath(start.name));
+  RunState state = saved ? *saved : fallbackState(ps, setupDict ? &*setupDict : nullptr, comm);
   double t = saved ? state.time : ps.time;
   std::cout << (start.value > 0 ? "Restarting" : "Starting") << " from time " << start.name << " (step "
-            << state.timeIndex << ")\n";
+            << state.timeIndex << ")" << (comm.parallel() ? " in processor*/" : "") << "\n";
 
   const Dictionary physDict = Dictionary::read(cd.constant("physicalProperties"));
   const Dictionary sphDict = Dictionary::read(cd.constant("sphProperties"));
@@ -138,10 +171,28 @@ int runSolver(const ArgList& args) {
   if (s.dimension == 2) s.domainMin[1] = -1, s.domainMax[1] = 1;
   ps.h = s.h();
   const auto scheme = Scheme::create(s);
-  printScheme(s, ps.size(), ps.count(ParticleType::fluid));
+  std::unique_ptr<MpiGhostExchange> halo;
+  if (comm.parallel()) {
+    if (s.integrator != IntegratorType::symplectic)
+      throw FatalError("timeIntegration " + std::string(toName(s.integrator)) +
+                       " is not available with -parallel (its previous-step history does not migrate); "
+                       "use symplectic in constant/sphProperties");
+    DecompositionSettings ds;
+    std::unique_ptr<DecompositionMethod> method;
+    if (fs::exists(cd.system("decomposeParDict"))) {
+      const Dictionary dd = Dictionary::read(cd.system("decomposeParDict"));
+      ds = DecompositionSettings::read(dd);
+      method = DecompositionMethod::create(dd);
+    }
+    halo = std::make_unique<MpiGhostExchange>(comm, Subdomains::read(data.timePath(start.name)), ds,
+                                              std::move(method));
+    scheme->setHalo(halo.get());
+  }
+  printScheme(s, comm.sum(ps.size()), comm.sum(ps.count(ParticleType::fluid)), comm);
   scheme->initialise(ps);
 
-  FunctionObjectContext ctx{cd.root(), start.name, s.rho0, s.c0, s.gamma, s.h(), s.dimension, s.nu0};
+  FunctionObjectContext ctx{cd.root(), start.name, s.rho0, s.c0, s.gamma, s.h(), s.dimension, s.nu0,
+                            comm.parallel() ? &comm : nullptr};
   std::vector<std::unique_ptr<FunctionObject>> functions;
   if (!args.found("noFunctionObjects")) functions = FunctionObject::readAll(control, ctx);
   control.warnUnused(std::cerr);
@@ -162,13 +213,16 @@ int runSolver(const ArgList& args) {
     state.deltaT = nextDt;
     ps.time = t;
     ps.timeIndex = index;
-    writeTimeFolder(cd.timePath(name), ps, {{runStateFile, runStateText(state, name)}});
+    ps.dropGhosts();  // owned particles only; the next step builds the halo anew
+    TextFiles extra{{runStateFile, runStateText(state, name)}};
+    if (halo) extra.push_back({decompositionFile, halo->subdomains().text()});
+    writeTimeFolder(data.timePath(name), ps, extra);
     written.push_back(name);
     for (const std::string& old : tc.toPurge(written)) {
-      fs::remove_all(cd.timePath(old));
+      fs::remove_all(data.timePath(old));
       written.erase(std::find(written.begin(), written.end(), old));
     }
-    writeTemporalXdmf(cd.root());
+    writeTemporalXdmf(data.root());
     scheme->invalidateNeighbours();  // the next step sorts as a restart from this folder does
     lastWritten = name;
     outputSeconds += since(t0);
@@ -183,8 +237,12 @@ int runSolver(const ArgList& args) {
   auto lastReRead = loopStart;
   bool stopped = false;
   while (tc.running(t)) {
-    if (stopRequested()) {
-      std::cout << stopSignalName() << " received at t = " << t
+    // Decisions every process must take together: stop on a signal, re-read controlDict.
+    double flags[2] = {stopRequested() ? 1.0 : 0.0,
+                       tc.runTimeModifiable() && comm.master() && since(lastReRead) > 2.0 ? 1.0 : 0.0};
+    comm.maxAll(flags, 2);
+    if (flags[0] > 0) {
+      std::cout << (stopRequested() ? stopSignalName() : "A stop signal") << " received at t = " << t
                 << " s: writing the current state and stopping" << std::endl;
       if (lastWritten != tc.timeName(t)) write(dt);
       stopped = true;
@@ -197,34 +255,38 @@ int runSolver(const ArgList& args) {
     } catch (const ParticleBlowUp& e) {
       std::cout << e.what() << "\nWriting the last good state (t = " << t << " s) and stopping." << std::endl;
       if (lastWritten != tc.timeName(t)) write(dtStep);
+      comm.barrier();
       throw FatalError(std::string("The run stopped on a blow-up: ") + e.what() +
                        " Reduce cflNumber or deltaT, or check the case set-up.");
     }
     t += dtStep;
     ++index;
-    if (const std::size_t r = scheme->lastRemoved()) {
+    if (const std::size_t r = comm.sum(scheme->lastRemoved())) {
       state.removedParticles += r;
       std::cout << "Removed " << r << " fluid particles outside the domain at t = " << t << " s (total "
                 << state.removedParticles << ")" << std::endl;
     }
     if (!functions.empty()) {
       const auto t0 = Clock::now();
+      scheme->updateGhosts(ps);  // neighbours of the sampled particles, current
       for (auto& f : functions) f->step(ps, t);
       functionSeconds += since(t0);
     }
-    if (tc.runTimeModifiable() && since(lastReRead) > 2.0) {
+    if (flags[1] > 0) {
       lastReRead = Clock::now();
       if (tc.reReadIfModified(controlPath)) std::cout << "Re-read " << controlPath.string() << std::endl;
     }
     dt = next;
-    if (tc.writeDue(t, index, since(loopStart)) || !tc.running(t)) write(dt);
+    double due = tc.writeDue(t, index, since(loopStart)) || !tc.running(t) ? 1.0 : 0.0;
+    comm.maxAll(&due, 1);  // a clock-time schedule: process 0's clock decides for all
+    if (due > 0) write(dt);
     progress.update(std::cout, t, long(index), dtStep);
   }
   if (!stopped && lastWritten != tc.timeName(t)) write(dt);
   for (auto& f : functions) f->finish();
   progress.update(std::cout, t, long(index), dt, true);
-  printReport(scheme->timings(), since(loopStart), outputSeconds, functionSeconds, ps.size(),
-              state.removedParticles);
+  printReport(scheme->timings(), since(loopStart), outputSeconds, functionSeconds, comm.sum(ps.owned()),
+              state.removedParticles, comm, halo.get());
   std::cout << "Finished in " << formatDuration(since(tStart)) << (stopped ? " (stopped by signal)" : "")
             << std::endl;
   return 0;

@@ -23,6 +23,7 @@ Forces::Forces(const std::string& name, const Dictionary& dict, const FunctionOb
     regionMin_ = r->getVector("min");
     regionMax_ = r->getVector("max");
   }
+  if (!writes()) return;
   const char* header =
       "# Time total_x total_y total_z pressure_x pressure_y pressure_z viscous_x viscous_y viscous_z\n";
   force_.open(outputDir() / "force.dat");
@@ -53,7 +54,7 @@ void Forces::computeDim(const ParticleStore& ps) {
   const double sup = 2 * h_;
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   selected_.clear();
-  for (std::size_t i = 0; i < ps.size(); ++i) {
+  for (std::size_t i = 0; i < ps.owned(); ++i) {  // ghosts: only as neighbours
     if (ps.type[i] == 0 || !wanted[ps.group[i]]) continue;
     const Vec3 r(ps.x[i], ps.y[i], ps.z[i]);
     if (hasRegion_ && ((r - regionMin_).minCoeff() < 0 || (regionMax_ - r).minCoeff() < 0)) {
@@ -118,6 +119,11 @@ void Forces::writeRow(std::ofstream& os, double time, const Vec3& p, const Vec3&
 
 void Forces::sample(const ParticleStore& ps, double time) {
   compute(ps);
+  double sums[12];
+  for (int d = 0; d < 3; ++d) sums[d] = Fp_[d], sums[3 + d] = Fv_[d], sums[6 + d] = Mp_[d], sums[9 + d] = Mv_[d];
+  sumAll(sums, 12);  // over processes
+  for (int d = 0; d < 3; ++d) Fp_[d] = sums[d], Fv_[d] = sums[3 + d], Mp_[d] = sums[6 + d], Mv_[d] = sums[9 + d];
+  if (!writes()) return;
   writeRow(force_, time, Fp_, Fv_);
   writeRow(moment_, time, Mp_, Mv_);
 }

@@ -47,6 +47,7 @@ Probes::Probes(const std::string& name, const Dictionary& dict, const FunctionOb
   stride_ = (n * nAcc + 7) / 8 * 8 + 8;  // whole cache lines and one spare between threads
   acc_.assign(stride_ * std::size_t(threads_), 0.0);
 
+  if (!writes()) return;
   const auto dir = outputDir();
   if (writeP_) pFile_ = std::make_unique<ProbeFile>(dir / "p.dat", "Probe", locations_);
   if (writeU_) UFile_ = std::make_unique<ProbeFile>(dir / "U.dat", "Probe", locations_);
@@ -56,7 +57,7 @@ template <int Dim>
 void Probes::accumulate(const ParticleStore& ps) {
   const WendlandC2<Dim> kernel(h_);
   const double r2max = 4 * h_ * h_;
-  const std::size_t n = ps.size(), np = locations_.size();
+  const std::size_t n = ps.owned(), np = locations_.size();
   const double *x = ps.x.data(), *y = ps.y.data(), *z = ps.z.data();
   const real *m = ps.mass.data(), *rho = ps.rho.data(), *p = ps.p.data();
   const real *vx = ps.vx.data(), *vy = ps.vy.data(), *vz = ps.vz.data();
@@ -87,10 +88,13 @@ void Probes::accumulate(const ParticleStore& ps) {
       }
     }
   }
-  for (std::size_t k = 0; k < np; ++k) {
-    double s[nAcc] = {};
+  std::vector<double> sums(np * nAcc, 0.0);
+  for (std::size_t k = 0; k < np; ++k)
     for (int t = 0; t < threads_; ++t)
-      for (std::size_t c = 0; c < nAcc; ++c) s[c] += acc_[stride_ * std::size_t(t) + k * nAcc + c];
+      for (std::size_t c = 0; c < nAcc; ++c) sums[k * nAcc + c] += acc_[stride_ * std::size_t(t) + k * nAcc + c];
+  sumAll(sums.data(), int(sums.size()));  // over processes
+  for (std::size_t k = 0; k < np; ++k) {
+    const double* s = sums.data() + k * nAcc;
     shepard_[k] = s[0];
     if (s[0] > 0) {
       p_[k] = s[1] / s[0];
@@ -111,6 +115,7 @@ void Probes::interpolate(const ParticleStore& ps) {
 
 void Probes::sample(const ParticleStore& ps, double time) {
   interpolate(ps);
+  if (!writes()) return;
   if (pFile_) {
     pFile_->beginRow(time);
     for (double v : p_) pFile_->value(v);

@@ -54,32 +54,40 @@ SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& di
   highest_ = dict.getChoiceOr("surface", {"bedConnected", "highest"}, "bedConnected") == "highest";
   level_.assign(gauges_.size(), bedLevel_);
   column_.resize(gauges_.size());
-  file_ = std::make_unique<ProbeFile>(outputDir() / "surfaceElevation.dat", "Gauge", gauges_, 2);
+  if (writes()) file_ = std::make_unique<ProbeFile>(outputDir() / "surfaceElevation.dat", "Gauge", gauges_, 2);
 }
 
-template <int Dim>
-double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) {
-  const WendlandC2<Dim> kernel(h_);
+void SurfaceElevation::gatherColumn(const ParticleStore& ps, std::size_t g) {
   const double r2max = 4 * h_ * h_;
   const double xg = gauges_[g].x(), yg = gauges_[g].y();
   auto& col = column_[g];
   col.clear();
-  double zTop = -std::numeric_limits<double>::infinity(), zLow = -zTop;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
+  for (std::size_t i = 0; i < ps.owned(); ++i) {
     if (ps.type[i] != 0) continue;
-    const double ex = ps.x[i] - xg, ey = Dim == 2 ? 0.0 : ps.y[i] - yg;
+    const double ex = ps.x[i] - xg, ey = dimension_ == 2 ? 0.0 : ps.y[i] - yg;
     if (ex * ex + ey * ey >= r2max) continue;
-    col.push_back(std::uint32_t(i));
-    zTop = std::max(zTop, ps.z[i]);
-    zLow = std::min(zLow, ps.z[i]);
+    col.insert(col.end(), {ex, ey, ps.z[i], double(ps.mass[i]) / double(ps.rho[i])});
   }
-  if (col.empty()) return bedLevel_;
+}
+
+template <int Dim>
+double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) const {
+  const WendlandC2<Dim> kernel(h_);
+  const double r2max = 4 * h_ * h_;
+  const auto& col = column_[g];  // (ex, ey, z, V) of the fluid within 2h of the gauge's line
+  const std::size_t nc = col.size() / 4;
+  double zTop = -std::numeric_limits<double>::infinity(), zLow = -zTop;
+  for (std::size_t k = 0; k < nc; ++k) {
+    zTop = std::max(zTop, col[4 * k + 2]);
+    zLow = std::min(zLow, col[4 * k + 2]);
+  }
+  if (nc == 0) return bedLevel_;
   const auto phi = [&](double zq) {
     double s = 0;
-    for (const std::uint32_t j : col) {
-      const double ex = ps.x[j] - xg, ey = Dim == 2 ? 0.0 : ps.y[j] - yg, ez = ps.z[j] - zq;
+    for (std::size_t k = 0; k < nc; ++k) {
+      const double ex = col[4 * k], ey = col[4 * k + 1], ez = col[4 * k + 2] - zq;
       const double r2 = ex * ex + ey * ey + ez * ez;
-      if (r2 < r2max) s += double(ps.mass[j]) / double(ps.rho[j]) * kernel.W(std::sqrt(r2));
+      if (r2 < r2max) s += col[4 * k + 3] * kernel.W(std::sqrt(r2));
     }
     return s;
   };
@@ -119,7 +127,26 @@ double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) {
 
 void SurfaceElevation::measure(const ParticleStore& ps) {
   const long n = long(gauges_.size());
-#pragma omp parallel for schedule(dynamic) if (ps.size() * gauges_.size() >= parallelFrom)
+  const bool threads = ps.size() * gauges_.size() >= parallelFrom;
+#pragma omp parallel for schedule(dynamic) if (threads)
+  for (long g = 0; g < n; ++g) gatherColumn(ps, std::size_t(g));
+  if (context().comm && context().comm->size() > 1) {
+    // Every process's columns, in process order: (count, values) per gauge, per process.
+    std::vector<double> mine;
+    for (const auto& c : column_) {
+      mine.push_back(double(c.size() / 4));
+      mine.insert(mine.end(), c.begin(), c.end());
+    }
+    const std::vector<double> all = gatherAll(mine);
+    for (auto& c : column_) c.clear();
+    for (std::size_t pos = 0; pos < all.size();)
+      for (auto& c : column_) {
+        const auto k = std::size_t(all[pos++]);
+        c.insert(c.end(), all.begin() + long(pos), all.begin() + long(pos + 4 * k));
+        pos += 4 * k;
+      }
+  }
+#pragma omp parallel for schedule(dynamic) if (threads)
   for (long g = 0; g < n; ++g)
     level_[std::size_t(g)] =
         dimension_ == 2 ? surfaceAt<2>(ps, std::size_t(g)) : surfaceAt<3>(ps, std::size_t(g));
@@ -127,11 +154,14 @@ void SurfaceElevation::measure(const ParticleStore& ps) {
 
 void SurfaceElevation::sample(const ParticleStore& ps, double time) {
   measure(ps);
+  if (!file_) return;
   file_->beginRow(time);
   for (std::size_t g = 0; g < gauges_.size(); ++g) file_->value(eta(g));
   file_->endRow();
 }
 
-void SurfaceElevation::finish() { file_->flush(); }
+void SurfaceElevation::finish() {
+  if (file_) file_->flush();
+}
 
 }  // namespace sph

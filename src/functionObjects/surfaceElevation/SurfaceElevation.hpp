@@ -44,8 +44,9 @@ class SurfaceElevation : public FunctionObject {
   void sample(const ParticleStore& ps, double time) override;
 
  private:
+  void gatherColumn(const ParticleStore& ps, std::size_t g);
   template <int Dim>
-  double surfaceAt(const ParticleStore& ps, std::size_t g);
+  double surfaceAt(const ParticleStore& ps, std::size_t g) const;
 
   std::vector<Vec3> gauges_;
   std::optional<double> stillWaterLevel_;
@@ -54,7 +55,7 @@ class SurfaceElevation : public FunctionObject {
   int dimension_ = 3;
   std::unique_ptr<ProbeFile> file_;
   std::vector<double> level_;
-  std::vector<std::vector<std::uint32_t>> column_;  // per gauge, fluid within 2h of its line
+  std::vector<std::vector<double>> column_;  // per gauge: (ex, ey, z, V) of the fluid within 2h of its line
 };
 
 }  // namespace sph

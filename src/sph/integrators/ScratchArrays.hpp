@@ -23,7 +23,7 @@ inline void restoreState(ParticleStore& ps, const std::vector<double>& x, const 
                          const std::vector<double>& z, const std::vector<real>& vx,
                          const std::vector<real>& vy, const std::vector<real>& vz,
                          const std::vector<real>& rho) {
-  const std::size_t n = std::min(ps.size(), x.size());
+  const std::size_t n = std::min(ps.owned(), x.size());
   for (std::size_t i = 0; i < n; ++i) {
     ps.x[i] = x[i];
     ps.y[i] = y[i];

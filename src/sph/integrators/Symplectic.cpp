@@ -20,6 +20,7 @@ void Symplectic::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate
   vz0_.resize(n);
   rho0n_.resize(n);
   const double half = 0.5 * dt, rhoMin = rho0_;
+  const std::size_t nOwned = ps.owned();  // ghosts are refreshed by their owners, not advanced
   {
     double* x = ps.x.data();
     double* y = ps.y.data();
@@ -31,7 +32,7 @@ void Symplectic::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate
     real *vx0 = vx0_.data(), *vy0 = vy0_.data(), *vz0 = vz0_.data(), *r0 = rho0n_.data();
     double maxV2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxV2)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < nOwned; ++i) {
       x0[i] = x[i];
       y0[i] = y[i];
       z0[i] = z[i];
@@ -57,7 +58,7 @@ void Symplectic::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate
   }
   double maxD2 = 0;
   {
-    const std::size_t m = ps.size();
+    const std::size_t m = ps.owned();
     double* x = ps.x.data();
     double* y = ps.y.data();
     double* z = ps.z.data();

@@ -36,7 +36,7 @@ void Verlet::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate& ev
   real *vxm = vxm_.data(), *vym = vym_.data(), *vzm = vzm_.data(), *rhom = rhom_.data();
   double maxD2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxD2)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < ps.owned(); ++i) {
     x0[i] = x[i];
     y0[i] = y[i];
     z0[i] = z[i];

@@ -1,0 +1,58 @@
+#pragma once
+// The halo and the migration of a decomposed run over Open MPI (DESIGN §6), implementing the
+// scheme's GhostExchange. rebuild() builds the plans (who sends which owned particles where:
+// the export lists), then moves whole particles; the updates reuse the plans and move only
+// the fields a stage changed, in one sparse exchange with the neighbouring processes.
+//
+// Re-balancing: at a rebuild, if the largest particle count passes rebalanceThreshold times
+// the mean, the boxes are cut anew (the decomposition method of decomposeParDict) and the
+// log says so.
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "parallel/Communicator.hpp"
+#include "parallel/DecompositionMethod.hpp"
+#include "parallel/Subdomains.hpp"
+#include "sph/GhostExchange.hpp"
+
+namespace sph {
+
+class MpiGhostExchange final : public GhostExchange {
+ public:
+  MpiGhostExchange(const Communicator& comm, Subdomains boxes, const DecompositionSettings& settings,
+                   std::unique_ptr<DecompositionMethod> method);
+
+  void rebuild(ParticleStore& ps, double width) override;
+  void reorder(const std::vector<std::uint32_t>& order) override;
+  void updateKinematics(ParticleStore& ps) override;
+  void updatePressure(ParticleStore& ps) override;
+  void maxAll(double* v, int n) override;
+  std::uint64_t sumAll(std::uint64_t v) override;
+  double seconds() const override { return seconds_; }
+
+  const Subdomains& subdomains() const { return sub_; }
+  std::uint64_t bytesSent() const { return bytesSent_; }    // halo updates and rebuilds, this process
+  std::uint64_t rebalances() const { return rebalances_; }  // times the boxes were cut anew
+  std::uint64_t migrated() const { return migrated_; }      // particles sent away by migration
+
+ private:
+  void migrate(ParticleStore& ps);
+  void maybeRebalance(ParticleStore& ps);
+  template <class Pack, class Unpack>
+  void update(const ParticleStore& ps, Pack&& pack, Unpack&& unpack, std::size_t bytesPerParticle);
+
+  Communicator comm_;
+  Subdomains sub_;
+  DecompositionSettings settings_;
+  std::unique_ptr<DecompositionMethod> method_;
+  std::vector<std::vector<std::uint32_t>> sendIdx_;  // per process: owned particles it sees
+  std::vector<std::vector<std::uint32_t>> recvIdx_;  // per process: where its ghosts are here
+  std::vector<std::uint32_t> inverse_;
+  std::size_t ghosts_ = 0;  // ghosts the plan put in the store
+  double seconds_ = 0;
+  std::uint64_t bytesSent_ = 0, rebalances_ = 0, migrated_ = 0;
+};
+
+}  // namespace sph
