@@ -11,8 +11,12 @@ FunctionObject::FunctionObject(const std::string& name, const Dictionary& dict,
   if (interval_ < 0) dict.error("writeInterval", "expected a sampling interval >= 0 [s] (0: every step)");
 }
 
+bool FunctionObject::due(double time) const {
+  return time + 1e-12 * std::max(1.0, std::abs(time)) >= nextTime_;
+}
+
 void FunctionObject::step(const ParticleStore& ps, double time) {
-  if (time + 1e-12 * std::max(1.0, std::abs(time)) < nextTime_) return;
+  if (!due(time)) return;
   sample(ps, time);
   if (interval_ > 0) nextTime_ = (std::floor(time / interval_ + 1e-9) + 1) * interval_;
 }
@@ -31,6 +35,7 @@ std::vector<std::unique_ptr<FunctionObject>> FunctionObject::readAll(const Dicti
   for (const std::string& key : fns->keys()) {
     if (!fns->isDict(key)) fns->error(key, "expected a function object dictionary { type TYPE; ... }");
     const Dictionary& d = fns->subDict(key);
+    if (!d.getBoolOr("enabled", true)) continue;  // as OpenFOAM: kept for postProcess -func
     const std::string type = d.getWord("type");
     if (!Selector::instance().has(type))
       d.error("type",

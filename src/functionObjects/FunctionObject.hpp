@@ -40,10 +40,13 @@ class FunctionObject {
   // Called after every step with the new state; samples when its own interval is due
   // (`writeInterval` in seconds of simulated time, default every call).
   void step(const ParticleStore& ps, double time);
+  // Whether step() at this time samples (its interval is due).
+  bool due(double time) const;
   // Flushes files; called once at the end of the run.
   virtual void finish() {}
 
-  // Every entry of controlDict's `functions` (an unknown type lists the registered ones).
+  // Every entry of controlDict's `functions` (an unknown type lists the registered ones),
+  // except those with `enabled no;` (postProcess -func NAME runs them).
   static std::vector<std::unique_ptr<FunctionObject>> readAll(const Dictionary& controlDict,
                                                               const FunctionObjectContext& ctx);
 

@@ -47,7 +47,8 @@ void Communicator::sumAll(std::uint64_t* v, int n) const {
 
 std::vector<std::uint64_t> Communicator::allGather(std::uint64_t v) const {
   std::vector<std::uint64_t> all(std::size_t(size_), v);
-  if (parallel_) check(MPI_Allgather(&v, 1, MPI_UINT64_T, all.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD), "allgather");
+  if (parallel_)
+    check(MPI_Allgather(&v, 1, MPI_UINT64_T, all.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD), "allgather");
   return all;
 }
 
@@ -62,8 +63,8 @@ std::vector<double> Communicator::allGatherv(const std::vector<double>& v) const
     total += counts64[r];
   }
   std::vector<double> all(total);
-  check(MPI_Allgatherv(v.data(), toInt(v.size()), MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
-                       MPI_COMM_WORLD),
+  check(MPI_Allgatherv(v.data(), toInt(v.size()), MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                       MPI_DOUBLE, MPI_COMM_WORLD),
         "allgatherv");
   return all;
 }
@@ -86,7 +87,8 @@ std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vec
   } else {
     std::vector<std::uint64_t> mine(P, 0);
     for (std::size_t r = 0; r < P && r < send.size(); ++r) mine[r] = send[r].size();
-    check(MPI_Alltoall(mine.data(), 1, MPI_UINT64_T, counts.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD), "alltoall");
+    check(MPI_Alltoall(mine.data(), 1, MPI_UINT64_T, counts.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD),
+          "alltoall");
   }
   std::vector<MPI_Request> req;
   req.reserve(2 * P);
@@ -94,7 +96,8 @@ std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vec
     if (!counts[r]) continue;
     recv[r].resize(counts[r]);
     req.emplace_back();
-    check(MPI_Irecv(recv[r].data(), toInt(counts[r]), MPI_BYTE, int(r), 7, MPI_COMM_WORLD, &req.back()), "irecv");
+    check(MPI_Irecv(recv[r].data(), toInt(counts[r]), MPI_BYTE, int(r), 7, MPI_COMM_WORLD, &req.back()),
+          "irecv");
   }
   for (std::size_t r = 0; r < P && r < send.size(); ++r) {
     if (send[r].empty()) continue;

@@ -8,8 +8,8 @@ namespace sph {
 std::unique_ptr<DecompositionMethod> DecompositionMethod::create(const Dictionary& d) {
   const std::string method = d.getWord("method");
   if (!Selector::instance().has(method))
-    d.error("method",
-            "Unknown decomposition method '" + method + "'; valid: " + joinNames(Selector::instance().names()));
+    d.error("method", "Unknown decomposition method '" + method +
+                          "'; valid: " + joinNames(Selector::instance().names()));
   return Selector::instance().create(method, "decomposition method", d);
 }
 
@@ -22,7 +22,8 @@ DecompositionSettings DecompositionSettings::read(const Dictionary& d) {
   s.balanceWork = d.getChoiceOr("balance", {"particles", "work"}, "particles") == "work";
   s.rebalanceThreshold = d.getScalarOr("rebalanceThreshold", 1.2);
   if (s.rebalanceThreshold != 0 && !(s.rebalanceThreshold > 1))
-    d.error("rebalanceThreshold", "expected 0 (never) or a ratio > 1 of the largest to the mean particle count");
+    d.error("rebalanceThreshold",
+            "expected 0 (never) or a ratio > 1 of the largest to the mean particle count");
   return s;
 }
 

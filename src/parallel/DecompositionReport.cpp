@@ -43,15 +43,16 @@ void printDecompositionReport(std::ostream& os, const ParticleStore& ps, const S
   os << "  halo width " << width << " m (2h + skin); per subdomain:\n"
      << "  " << std::setw(10) << "subdomain" << std::setw(12) << "particles" << std::setw(10) << "fluid"
      << std::setw(10) << "boundary" << std::setw(9) << "load" << std::setw(10) << "halo" << std::setw(14)
-     << "halo MB/step" << "\n";
+     << "halo MB/step"
+     << "\n";
   for (std::size_t r = 0; r < P; ++r) {
     const std::size_t n = fluid[r] + boundary[r];
     // Per step: 2 evaluations x (kinematics 3 doubles + 4 reals, pressure 2 reals) per ghost.
     const double mb = 2.0 * double(halo[r]) * (3 * sizeof(double) + 6 * sizeof(real)) / 1e6;
     os << "  " << std::setw(10) << r << std::setw(12) << n << std::setw(10) << fluid[r] << std::setw(10)
-       << boundary[r] << std::setw(8) << std::fixed << std::setprecision(1) << 100.0 * double(n) / mean / double(P)
-       << "%" << std::setw(10) << halo[r] << std::setw(14) << std::setprecision(3) << mb << std::defaultfloat
-       << "\n";
+       << boundary[r] << std::setw(8) << std::fixed << std::setprecision(1)
+       << 100.0 * double(n) / mean / double(P) << "%" << std::setw(10) << halo[r] << std::setw(14)
+       << std::setprecision(3) << mb << std::defaultfloat << "\n";
   }
   os << "  whole-particle record " << rb << " bytes (migration, new ghosts)\n";
 }

@@ -22,9 +22,9 @@ MpiGhostExchange::MpiGhostExchange(const Communicator& comm, Subdomains boxes, c
                                    std::unique_ptr<DecompositionMethod> method)
     : comm_(comm), sub_(std::move(boxes)), settings_(s), method_(std::move(method)) {
   if (sub_.size() != comm_.size())
-    throw FatalError("The case is decomposed into " + std::to_string(sub_.size()) + " subdomains but runs on " +
-                     std::to_string(comm_.size()) + " processes: run decomposeCase again or mpirun -np " +
-                     std::to_string(sub_.size()));
+    throw FatalError("The case is decomposed into " + std::to_string(sub_.size()) +
+                     " subdomains but runs on " + std::to_string(comm_.size()) +
+                     " processes: run decomposeCase again or mpirun -np " + std::to_string(sub_.size()));
 }
 
 void MpiGhostExchange::maxAll(double* v, int n) {
@@ -44,7 +44,8 @@ void MpiGhostExchange::maybeRebalance(ParticleStore& ps) {
   for (auto c : counts) total += double(c), largest = std::max(largest, double(c));
   const double mean = total / double(counts.size());
   if (!(largest > settings_.rebalanceThreshold * mean)) return;
-  sub_.boxes = method_->cut(ps, balanceWeights(ps, settings_.balanceWork), comm_.size(), sub_.dimension, comm_);
+  sub_.boxes =
+      method_->cut(ps, balanceWeights(ps, settings_.balanceWork), comm_.size(), sub_.dimension, comm_);
   ++rebalances_;
   if (comm_.master())
     std::cout << "Re-balancing: the largest subdomain held " << largest << " particles, " << largest / mean
@@ -123,7 +124,8 @@ void MpiGhostExchange::reorder(const std::vector<std::uint32_t>& order) {
 }
 
 template <class Pack, class Unpack>
-void MpiGhostExchange::update(const ParticleStore& ps, Pack&& pack, Unpack&& unpack, std::size_t bytesPerParticle) {
+void MpiGhostExchange::update(const ParticleStore& ps, Pack&& pack, Unpack&& unpack,
+                              std::size_t bytesPerParticle) {
   Stopwatch w{seconds_};
   if (ps.ghosts != ghosts_)
     throw FatalError("MpiGhostExchange: the store's ghosts (" + std::to_string(ps.ghosts) +
@@ -143,15 +145,22 @@ void MpiGhostExchange::update(const ParticleStore& ps, Pack&& pack, Unpack&& unp
 
 void MpiGhostExchange::updateKinematics(ParticleStore& ps) {
   if (comm_.size() == 1) return;
-  update(ps, [&](const auto& idx, auto& out) { packFields(idx, out, ps.x, ps.y, ps.z, ps.vx, ps.vy, ps.vz, ps.rho); },
-         [&](const auto& idx, const char* in) { unpackFields(idx, in, ps.x, ps.y, ps.z, ps.vx, ps.vy, ps.vz, ps.rho); },
-         3 * sizeof(double) + 4 * sizeof(real));
+  update(
+      ps,
+      [&](const auto& idx, auto& out) {
+        packFields(idx, out, ps.x, ps.y, ps.z, ps.vx, ps.vy, ps.vz, ps.rho);
+      },
+      [&](const auto& idx, const char* in) {
+        unpackFields(idx, in, ps.x, ps.y, ps.z, ps.vx, ps.vy, ps.vz, ps.rho);
+      },
+      3 * sizeof(double) + 4 * sizeof(real));
 }
 
 void MpiGhostExchange::updatePressure(ParticleStore& ps) {
   if (comm_.size() == 1) return;
-  update(ps, [&](const auto& idx, auto& out) { packFields(idx, out, ps.p, ps.rho); },
-         [&](const auto& idx, const char* in) { unpackFields(idx, in, ps.p, ps.rho); }, 2 * sizeof(real));
+  update(
+      ps, [&](const auto& idx, auto& out) { packFields(idx, out, ps.p, ps.rho); },
+      [&](const auto& idx, const char* in) { unpackFields(idx, in, ps.p, ps.rho); }, 2 * sizeof(real));
 }
 
 }  // namespace sph

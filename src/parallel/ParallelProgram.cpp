@@ -17,7 +17,8 @@ bool wantsParallel(int argc, char** argv) {
 
 int runParallelProgram(const Communicator& comm, const std::function<int()>& body) {
   if (!comm.parallel() || comm.size() == 1) return runProgram(body);
-  const std::string who = "[process " + std::to_string(comm.rank()) + " of " + std::to_string(comm.size()) + "] ";
+  const std::string who =
+      "[process " + std::to_string(comm.rank()) + " of " + std::to_string(comm.size()) + "] ";
   try {
     return body();
   } catch (const std::exception& e) {

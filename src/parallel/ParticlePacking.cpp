@@ -16,7 +16,8 @@ void packRecords(const ParticleStore& ps, const std::vector<std::uint32_t>& idx,
   std::size_t off = 0;
   ps.forEachArray([&](const auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
-    for (std::size_t k = 0; k < idx.size(); ++k) std::memcpy(out.data() + base + k * rb + off, &v[idx[k]], sizeof(T));
+    for (std::size_t k = 0; k < idx.size(); ++k)
+      std::memcpy(out.data() + base + k * rb + off, &v[idx[k]], sizeof(T));
     off += sizeof(T);
   });
 }

@@ -50,7 +50,8 @@ std::string Subdomains::text() const {
 Subdomains Subdomains::read(const std::filesystem::path& timeDir) {
   const auto file = timeDir / decompositionFile;
   if (!std::filesystem::exists(file))
-    throw FatalError("No " + file.string() + ": was this folder written by decomposeCase or wcsphSolver -parallel?");
+    throw FatalError("No " + file.string() +
+                     ": was this folder written by decomposeCase or wcsphSolver -parallel?");
   const Dictionary d = Dictionary::read(file);
   Subdomains s;
   s.method = d.getWord("method");

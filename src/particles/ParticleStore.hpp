@@ -43,8 +43,8 @@ class ParticleStore {
   void clear() { resize(0); }
 
   // Appends one particle; optional fields get zero.
-  void push_back(double px, double py, double pz, real ux, real uy, real uz, real density,
-                 real pressure, real m, std::uint64_t pid, ParticleType t, std::uint16_t g);
+  void push_back(double px, double py, double pz, real ux, real uy, real uz, real density, real pressure,
+                 real m, std::uint64_t pid, ParticleType t, std::uint16_t g);
 
   // Named optional fields (eddy viscosity, ...): one real per particle, kept the same length
   // as the standard fields and carried by permute/erase/append.

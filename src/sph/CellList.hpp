@@ -105,7 +105,8 @@ void CellList::forEachRange(std::uint32_t cell, F&& f) const {
       const std::uint32_t b = cellStart_[row + std::size_t(x0)], e = cellStart_[row + std::size_t(x1) + 1];
       if (b < e) f(b, e);
       if (hasGhosts_) {
-        const std::uint32_t gb = ghostStart_[row + std::size_t(x0)], ge = ghostStart_[row + std::size_t(x1) + 1];
+        const std::uint32_t gb = ghostStart_[row + std::size_t(x0)],
+                            ge = ghostStart_[row + std::size_t(x1) + 1];
         if (gb < ge) f(gb, ge);
       }
     }

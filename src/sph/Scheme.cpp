@@ -275,8 +275,11 @@ double Scheme::step(ParticleStore& ps, double t, double dt) {
     // Re-sort (and migrate) now if the mid-step evaluation could need it: no particle moves
     // more than dt/2 max|v| before it.
     double v2 = 0;
-    for (std::size_t i = 0; i < ps.owned(); ++i)
-      v2 = std::max(v2, double(ps.vx[i]) * ps.vx[i] + double(ps.vy[i]) * ps.vy[i] + double(ps.vz[i]) * ps.vz[i]);
+    const std::size_t n = ps.owned();
+#pragma omp parallel for schedule(static) reduction(max : v2)
+    for (std::size_t i = 0; i < n; ++i)
+      v2 = std::max(v2,
+                    double(ps.vx[i]) * ps.vx[i] + double(ps.vy[i]) * ps.vy[i] + double(ps.vz[i]) * ps.vz[i]);
     double flags[2] = {needSort_ ? 1.0 : 0.0, std::sqrt(v2)};
     const auto c0 = Clock::now();
     halo_->maxAll(flags, 2);

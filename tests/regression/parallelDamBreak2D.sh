@@ -26,7 +26,12 @@ fo = """functions
 }
 """
 i = s.index("functions")
-j = s.index("}", i) + 1
+j, depth = s.index("{", i), 0
+while True:  # the matching closing brace
+    depth += {"{": 1, "}": -1}.get(s[j], 0)
+    j += 1
+    if depth == 0:
+        break
 open(f, "w").write(s[:i] + fo + s[j:])
 P
 cat > system/decomposeParDict <<'D'

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -65,8 +66,9 @@ RunState fallbackState(const ParticleStore& ps, const Dictionary* setupDict, con
   zlo = -ext[0], zhi = ext[1];
   s.Hmax = zhi >= zlo ? zhi - zlo + ps.dx : 0;
   if (comm.parallel())
-    throw FatalError("The start time folder has no uniform/time (domain box): decompose a folder written by "
-                     "setupCase or wcsphSolver");
+    throw FatalError(
+        "The start time folder has no uniform/time (domain box): decompose a folder written by "
+        "setupCase or wcsphSolver");
   domainBox(setupDict, ps, s.domainMin, s.domainMax);
   return s;
 }
@@ -95,8 +97,8 @@ void printReport(const SchemeTimings& t, double wall, double output, double func
   const double particleSteps = double(comm.sum(t.particleSteps));
   const double perPS = particleSteps > 0 ? 1e9 * wall / particleSteps : 0;
   std::cout << "  " << std::setprecision(4) << perPS << " ns per particle per step (whole loop; scheme alone "
-            << comm.max(t.total()) * 1e9 / particleSteps << " ns), " << t.evaluations << " force evaluations, "
-            << t.sorts << " re-sorts\n";
+            << comm.max(t.total()) * 1e9 / particleSteps << " ns), " << t.evaluations
+            << " force evaluations, " << t.sorts << " re-sorts\n";
   if (halo) {
     const double bytes = double(comm.sum(halo->bytesSent())) / double(comm.size()) / double(t.steps);
     std::cout << "  " << comm.size() << " processes: " << std::setprecision(4) << perPS * comm.size()
@@ -135,7 +137,8 @@ int runSolver(const ArgList& args, const Communicator& comm) {
   } restoreCout{coutBuffer};
   const CaseDirectory cd(args.caseDir());
   // A decomposed run reads and writes processorN/ (DESIGN §6); dictionaries are the case's.
-  const CaseDirectory data(comm.parallel() ? cd.root() / ("processor" + std::to_string(comm.rank())) : cd.root());
+  const CaseDirectory data(comm.parallel() ? cd.root() / ("processor" + std::to_string(comm.rank()))
+                                           : cd.root());
   if (comm.parallel() && !fs::is_directory(data.root()))
     throw FatalError("No " + data.root().string() + ": run decomposeCase first (system/decomposeParDict)");
   const fs::path controlPath = cd.system("controlDict");
@@ -191,8 +194,9 @@ int runSolver(const ArgList& args, const Communicator& comm) {
   printScheme(s, comm.sum(ps.size()), comm.sum(ps.count(ParticleType::fluid)), comm);
   scheme->initialise(ps);
 
-  FunctionObjectContext ctx{cd.root(), start.name, s.rho0, s.c0, s.gamma, s.h(), s.dimension, s.nu0,
-                            comm.parallel() ? &comm : nullptr};
+  FunctionObjectContext ctx{cd.root(),   start.name, s.rho0,
+                            s.c0,        s.gamma,    s.h(),
+                            s.dimension, s.nu0,      comm.parallel() ? &comm : nullptr};
   std::vector<std::unique_ptr<FunctionObject>> functions;
   if (!args.found("noFunctionObjects")) functions = FunctionObject::readAll(control, ctx);
   control.warnUnused(std::cerr);
@@ -266,7 +270,7 @@ int runSolver(const ArgList& args, const Communicator& comm) {
       std::cout << "Removed " << r << " fluid particles outside the domain at t = " << t << " s (total "
                 << state.removedParticles << ")" << std::endl;
     }
-    if (!functions.empty()) {
+    if (std::any_of(functions.begin(), functions.end(), [&](const auto& f) { return f->due(t); })) {
       const auto t0 = Clock::now();
       scheme->updateGhosts(ps);  // neighbours of the sampled particles, current
       for (auto& f : functions) f->step(ps, t);

@@ -44,8 +44,9 @@ int run(const ArgList& args) {
     const ParticleStore all = readParticleFile(dir / "particles.h5");
     const Subdomains sub = decompose(dict, all, all.dimension, Communicator{});
     const auto owner = ownersOf(all, sub);
-    std::cout << "Time " << t.name << ": " << all.size() << " particles into " << sub.size() << " subdomains ("
-              << settings.method << ", balance " << (settings.balanceWork ? "work" : "particles") << ")\n";
+    std::cout << "Time " << t.name << ": " << all.size() << " particles into " << sub.size()
+              << " subdomains (" << settings.method << ", balance "
+              << (settings.balanceWork ? "work" : "particles") << ")\n";
     printDecompositionReport(std::cout, all, sub, owner, haloWidthEstimate(cd, all));
     dict.warnUnused(std::cerr);
     if (dry) continue;

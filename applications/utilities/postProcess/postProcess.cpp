@@ -32,7 +32,9 @@ int postProcess(const ArgList& args) {
     if (!fns || !fns->isDict(name))
       throw FatalError("postProcess: no function object '" + name + "' in " +
                        cd.system("controlDict").string() + "; valid: " + joinNames(names));
-    list.setDict(name, fns->subDict(name));
+    Dictionary d = fns->subDict(name);
+    d.set("enabled", "yes");  // named here: run even if the solver skips it
+    list.setDict(name, d);
   }
   Dictionary all;
   all.setDict("functions", list);

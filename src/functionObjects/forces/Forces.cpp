@@ -120,9 +120,11 @@ void Forces::writeRow(std::ofstream& os, double time, const Vec3& p, const Vec3&
 void Forces::sample(const ParticleStore& ps, double time) {
   compute(ps);
   double sums[12];
-  for (int d = 0; d < 3; ++d) sums[d] = Fp_[d], sums[3 + d] = Fv_[d], sums[6 + d] = Mp_[d], sums[9 + d] = Mv_[d];
+  for (int d = 0; d < 3; ++d)
+    sums[d] = Fp_[d], sums[3 + d] = Fv_[d], sums[6 + d] = Mp_[d], sums[9 + d] = Mv_[d];
   sumAll(sums, 12);  // over processes
-  for (int d = 0; d < 3; ++d) Fp_[d] = sums[d], Fv_[d] = sums[3 + d], Mp_[d] = sums[6 + d], Mv_[d] = sums[9 + d];
+  for (int d = 0; d < 3; ++d)
+    Fp_[d] = sums[d], Fv_[d] = sums[3 + d], Mp_[d] = sums[6 + d], Mv_[d] = sums[9 + d];
   if (!writes()) return;
   writeRow(force_, time, Fp_, Fv_);
   writeRow(moment_, time, Mp_, Mv_);

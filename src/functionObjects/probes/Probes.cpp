@@ -91,7 +91,8 @@ void Probes::accumulate(const ParticleStore& ps) {
   std::vector<double> sums(np * nAcc, 0.0);
   for (std::size_t k = 0; k < np; ++k)
     for (int t = 0; t < threads_; ++t)
-      for (std::size_t c = 0; c < nAcc; ++c) sums[k * nAcc + c] += acc_[stride_ * std::size_t(t) + k * nAcc + c];
+      for (std::size_t c = 0; c < nAcc; ++c)
+        sums[k * nAcc + c] += acc_[stride_ * std::size_t(t) + k * nAcc + c];
   sumAll(sums.data(), int(sums.size()));  // over processes
   for (std::size_t k = 0; k < np; ++k) {
     const double* s = sums.data() + k * nAcc;

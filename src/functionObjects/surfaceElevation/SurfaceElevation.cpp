@@ -54,7 +54,8 @@ SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& di
   highest_ = dict.getChoiceOr("surface", {"bedConnected", "highest"}, "bedConnected") == "highest";
   level_.assign(gauges_.size(), bedLevel_);
   column_.resize(gauges_.size());
-  if (writes()) file_ = std::make_unique<ProbeFile>(outputDir() / "surfaceElevation.dat", "Gauge", gauges_, 2);
+  if (writes())
+    file_ = std::make_unique<ProbeFile>(outputDir() / "surfaceElevation.dat", "Gauge", gauges_, 2);
 }
 
 void SurfaceElevation::gatherColumn(const ParticleStore& ps, std::size_t g) {
