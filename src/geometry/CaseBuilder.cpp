@@ -1,86 +1,46 @@
 #include "geometry/CaseBuilder.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <limits>
+#include <memory>
 
 #include "geometry/Hydrostatics.hpp"
+#include "geometry/PointSet.hpp"
 #include "geometry/Shape.hpp"
 
 namespace sph {
 
 namespace {
 
-const std::vector<std::string> roles = {"fluid", "wall", "structure", "cut"};
+const std::vector<std::string> roles = {"fluid", "wall", "structure", "cut", "paddle"};
 
-// Points of earlier entries, hashed by cell of size dx, so a later entry replaces what it
-// overlaps (closer than dx/2) and `cut` removes what lies inside its shape.
-class PointSet {
- public:
-  explicit PointSet(double dx) : dx_(dx) {}
-  struct Item {
-    Vec3 p;
-    int entry;
-    bool alive;
-  };
-  std::vector<Item> items;
-
-  void add(const Vec3& p, int entry) {
-    removeNear(p, 0.5 * dx_ * (1 - 1e-9));
-    cells_[key(p)].push_back(items.size());
-    items.push_back({p, entry, true});
-  }
-  // Kills the points that `victim` selects lying closer than r (< dx) to a point `near`
-  // selects; returns how many.
-  template <class Victim, class Near>
-  std::size_t removeCloseTo(const Victim& victim, const Near& near, double r) {
-    std::size_t n = 0;
-    for (auto& it : items) {
-      if (!it.alive || !victim(it)) continue;
-      const long long i = cellIndex(it.p.x()), j = cellIndex(it.p.y()), k = cellIndex(it.p.z());
-      bool close = false;
-      for (long long a = i - 1; a <= i + 1 && !close; ++a)
-        for (long long b = j - 1; b <= j + 1 && !close; ++b)
-          for (long long c = k - 1; c <= k + 1 && !close; ++c) {
-            auto cell = cells_.find((a * 1000003LL + b) * 1000033LL + c);
-            if (cell == cells_.end()) continue;
-            for (std::size_t idx : cell->second)
-              if (items[idx].alive && near(items[idx]) && (items[idx].p - it.p).norm() < r) close = true;
-          }
-      if (close) {
-        it.alive = false;
-        ++n;
-      }
-    }
-    return n;
-  }
-  template <class Inside>
-  void removeInside(const Inside& inside) {
-    for (auto& it : items)
-      if (it.alive && inside(it.p)) it.alive = false;
-  }
-
- private:
-  long long key(const Vec3& p) const {
-    const long long i = std::llround(std::floor(p.x() / dx_)), j = std::llround(std::floor(p.y() / dx_)),
-                    k = std::llround(std::floor(p.z() / dx_));
-    return (i * 1000003LL + j) * 1000033LL + k;
-  }
-  void removeNear(const Vec3& p, double r) {
-    const long long i = std::llround(std::floor(p.x() / dx_)), j = std::llround(std::floor(p.y() / dx_)),
-                    k = std::llround(std::floor(p.z() / dx_));
-    for (long long a = i - 1; a <= i + 1; ++a)
-      for (long long b = j - 1; b <= j + 1; ++b)
-        for (long long c = k - 1; c <= k + 1; ++c) {
-          auto it = cells_.find((a * 1000003LL + b) * 1000033LL + c);
-          if (it == cells_.end()) continue;
-          for (std::size_t idx : it->second)
-            if (items[idx].alive && (items[idx].p - p).norm() < r) items[idx].alive = false;
-        }
-  }
-  long long cellIndex(double v) const { return std::llround(std::floor(v / dx_)); }
-  double dx_;
-  std::unordered_map<long long, std::vector<std::size_t>> cells_;
+// What the builder keeps of each geometry entry.
+struct EntryState {
+  std::string name, role;
+  std::unique_ptr<Shape> shape;
+  ParticleType type = ParticleType::fluid;
+  double volumeFactor = 1;                                  // boundary volume in dx^dim
+  double level = std::numeric_limits<double>::quiet_NaN();  // fluid: `level` (free surface)
+  bool solid = false;  // boundary layers inside the shape: fluid is never inside it
 };
+
+std::filesystem::path caseDirOf(const Dictionary& setup) {
+  const std::filesystem::path f = setup.file();
+  if (f.has_parent_path() && f.parent_path().filename() == "system") return f.parent_path().parent_path();
+  return ".";
+}
+
+// Plate index along y of each paddle point (plates `width` wide from the shape's yMin).
+std::vector<int> plateIndices(const std::vector<Vec3>& pts, double y0, double y1, double width,
+                              int& nPlates) {
+  nPlates = std::max(1, static_cast<int>(std::ceil((y1 - y0) / width - 1e-9)));
+  std::vector<int> idx;
+  idx.reserve(pts.size());
+  for (const auto& p : pts)
+    idx.push_back(std::clamp(static_cast<int>(std::floor((p.y() - y0) / width)), 0, nPlates - 1));
+  return idx;
+}
 
 }  // namespace
 
@@ -102,9 +62,10 @@ void domainBox(const Dictionary* setupDict, const ParticleStore& ps, Vec3& min, 
 }
 
 CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperties,
-                          const PhysicalProperties& phys) {
+                          const PhysicalProperties& phys, std::filesystem::path caseDir) {
   CaseBuildResult r;
   LatticeContext ctx;
+  ctx.caseDir = caseDir.empty() ? caseDirOf(setup) : caseDir;
   ctx.dx = setup.getScalar("dx");
   if (!(ctx.dx > 0)) setup.error("dx", "expected a positive particle spacing");
   ctx.dimension = static_cast<int>(setup.getLabel("dimension"));
@@ -115,77 +76,121 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
     ctx.wallLayout.layerSpacing = wl->getScalarOr("layerSpacing", ctx.wallLayout.layerSpacing);
     ctx.wallLayout.stagger = wl->getBoolOr("stagger", ctx.wallLayout.stagger);
   }
+  const double dx = ctx.dx;
 
   const Dictionary& geometry = setup.subDict("geometry");
-  PointSet set(ctx.dx);
-  std::vector<std::string> entryRoles;
-  std::vector<double> volumeFactor;  // per entry, boundary particles' volume in dx^dim
-  std::vector<std::string> names = geometry.keys();
+  PointSet set(dx);
+  std::vector<EntryState> entries;
+  std::vector<int> groupEntry;  // the entry of each group
+  const std::vector<std::string> names = geometry.keys();
   for (std::size_t e = 0; e < names.size(); ++e) {
     const Dictionary& d = geometry.subDict(names[e]);
-    const std::string role = d.getChoice("role", roles);
-    auto shape = Shape::create(d, ctx);
-    entryRoles.push_back(role);
-    volumeFactor.push_back(role == "fluid" ? 1.0 : shape->boundaryVolumeFactor());
-    if (role == "cut") {
-      set.removeInside([&](const Vec3& p) { return shape->inside(p); });
+    EntryState s;
+    s.name = names[e];
+    s.role = d.getChoice("role", roles);
+    s.shape = Shape::create(d, ctx);
+    const bool containerWall =
+        s.role == "wall" && d.getChoiceOr("wallSide", {"outside", "inside"}, "outside") == "outside";
+    s.solid = s.role == "structure" || s.role == "paddle" || (s.role == "wall" && !containerWall);
+    s.type = s.role == "fluid"    ? ParticleType::fluid
+             : s.role == "wall"   ? ParticleType::wall
+             : s.role == "paddle" ? ParticleType::paddle
+                                  : ParticleType::structure;
+    s.volumeFactor = s.role == "fluid" ? 1.0 : s.shape->boundaryVolumeFactor();
+    const Shape& shape = *s.shape;
+    const int entry = static_cast<int>(e);
+    if (s.role == "cut") {
+      set.removeInside([&](const PointSet::Item& it) { return shape.inside(it.p); });
+      groupEntry.push_back(entry);
+      entries.push_back(std::move(s));
       continue;
     }
-    const auto pts = role == "fluid"  ? shape->fluidPoints()
-                     : role == "wall" ? shape->containerWallPoints()
-                                      : shape->solidBodyPoints();
+    std::vector<Vec3> pts;
+    if (s.role == "fluid") {
+      if (d.found("level")) s.level = d.getScalar("level");
+      // Fluid below the level, outside every earlier solid body, never on a boundary particle.
+      for (const auto& p : shape.fluidPoints()) {
+        if (p.z() >= s.level) continue;  // false when there is no level (NaN)
+        bool keep = true;
+        for (const auto& o : entries)
+          if (o.solid && o.shape->inside(p)) keep = false;
+        if (keep && set.hasNear(p, 0.5 * dx * (1 - 1e-9), [&](const PointSet::Item& it) {
+              return entries[static_cast<std::size_t>(it.entry)].type != ParticleType::fluid;
+            }))
+          keep = false;
+        if (keep) pts.push_back(p);
+      }
+    } else {
+      pts = containerWall ? shape.containerWallPoints() : shape.solidBodyPoints();
+    }
     if (pts.empty())
-      d.error("role", "the entry '" + names[e] + "' makes no particles at dx = " + std::to_string(ctx.dx));
-    if (role == "structure")  // fluid of earlier entries inside a structure is removed
-      set.removeInside([&](const Vec3& p) { return shape->inside(p); });
-    for (const auto& p : pts) set.add(p, static_cast<int>(e));
+      d.error("role", "the entry '" + names[e] + "' makes no particles at dx = " + std::to_string(dx));
+    if (s.solid)  // what earlier entries put inside a solid body is removed
+      set.removeInside([&](const PointSet::Item& it) { return shape.inside(it.p); });
+    std::vector<int> plate(pts.size(), 0);
+    int nPlates = 1;
+    const double width = s.role == "paddle" ? d.getScalarOr("plateWidth", 5 * dx) : 1.0;
+    if (!(width > 0)) d.error("plateWidth", "expected a positive plate width [m]");
+    if (s.role == "paddle" && ctx.dimension == 3) {  // push plates 5 dx wide in y (§2.3.2)
+      const auto [lo, hi] = shape.bounds();
+      plate = plateIndices(pts, lo.y(), hi.y(), width, nPlates);
+    }
+    const int firstGroup = static_cast<int>(groupEntry.size());
+    for (int k = 0; k < nPlates; ++k) groupEntry.push_back(entry);
+    for (std::size_t i = 0; i < pts.size(); ++i) set.add(pts[i], entry, firstGroup + plate[i]);
+    entries.push_back(std::move(s));
   }
 
-  // Fluid too close to a boundary particle (a box side that is not a whole number of dx leaves
-  // the last fluid layer nearer the wall than the lattice's dx) is dropped: closer than
-  // minWallDistance·dx (default 0.75; on the lattice the nearest wall particle is dx away).
+  // Fluid too close to a boundary particle (a box side that is not a whole number of dx, a
+  // curved wall) is dropped: closer than minWallDistance·dx (default 0.75; on the lattice the
+  // nearest wall particle is dx away).
   const double minWall = setup.getScalarOr("minWallDistance", 0.75);
   if (!(minWall >= 0 && minWall < 1)) setup.error("minWallDistance", "expected a fraction of dx in [0, 1)");
   const auto isFluid = [&](const PointSet::Item& it) {
-    return entryRoles[static_cast<std::size_t>(it.entry)] == "fluid";
+    return entries[static_cast<std::size_t>(it.entry)].type == ParticleType::fluid;
   };
   r.droppedNearWalls = set.removeCloseTo(
-      isFluid, [&](const PointSet::Item& it) { return !isFluid(it); }, minWall * ctx.dx);
+      isFluid, [&](const PointSet::Item& it) { return !isFluid(it); }, minWall * dx);
 
-  // Hydrostatic density from the local fluid column (formulas.md (e)).
+  // Hydrostatic density from the local fluid column (formulas.md (e)), or from the entry's
+  // level where it gives one.
   std::vector<Vec3> fluid;
   for (const auto& it : set.items)
-    if (it.alive && entryRoles[static_cast<std::size_t>(it.entry)] == "fluid") fluid.push_back(it.p);
+    if (it.alive && isFluid(it)) fluid.push_back(it.p);
   if (fluid.empty()) setup.error("geometry", "no entry makes fluid particles");
-  ColumnTops tops(fluid, ctx.dx, ctx.dimension);
+  ColumnTops tops(fluid, dx, ctx.dimension);
   r.Hmax = tops.maxColumnHeight();
   const SoundSpeed snd = SoundSpeed::read(sphProperties, phys, r.Hmax);
   r.c0 = snd.c0;
-  r.h = sphProperties.getScalarOr("hCoef", 1.5) * ctx.dx;
+  r.h = sphProperties.getScalarOr("hCoef", 1.5) * dx;
   TaitParameters tait{phys.rho0, snd.c0, snd.gamma, phys.g.norm()};
 
   ParticleStore& ps = r.particles;
   ps.dimension = ctx.dimension;
-  ps.dx = ctx.dx;
+  ps.dx = dx;
   ps.h = r.h;
-  for (const auto& n : names) ps.groupIndex(n);
-  r.groups.resize(names.size());
-  for (std::size_t e = 0; e < names.size(); ++e) r.groups[e] = {names[e], entryRoles[e], 0};
-  const double mass = phys.rho0 * std::pow(ctx.dx, ctx.dimension);
+  r.groups.resize(groupEntry.size());
+  for (std::size_t g = 0; g < groupEntry.size(); ++g) {
+    const EntryState& s = entries[static_cast<std::size_t>(groupEntry[g])];
+    const bool plates = s.role == "paddle" && ctx.dimension == 3;
+    std::size_t k = 0;
+    for (std::size_t q = 0; q < g; ++q) k += groupEntry[q] == groupEntry[g];
+    r.groups[g] = {plates ? s.name + "_" + std::to_string(k) : s.name, s.role, 0};
+    ps.groupIndex(r.groups[g].name);
+  }
+  const double mass = phys.rho0 * std::pow(dx, ctx.dimension);
   std::uint64_t nextId = 0;
   for (const auto& it : set.items) {
     if (!it.alive) continue;
-    const std::string& role = entryRoles[static_cast<std::size_t>(it.entry)];
-    const ParticleType type = role == "fluid"  ? ParticleType::fluid
-                              : role == "wall" ? ParticleType::wall
-                                               : ParticleType::structure;
-    const double level = tops.levelAbove(it.p, type == ParticleType::fluid ? 0.0 : r.h * 2);
+    const EntryState& s = entries[static_cast<std::size_t>(it.entry)];
+    const double level = s.type == ParticleType::fluid && !std::isnan(s.level)
+                             ? s.level
+                             : tops.levelAbove(it.p, s.type == ParticleType::fluid ? 0.0 : r.h * 2);
     const double rho = std::isnan(level) ? phys.rho0 : hydrostaticDensity(tait, level - it.p.z());
     const double p = tait.B() * (std::pow(rho / phys.rho0, tait.gamma) - 1);
-    const double m = mass * volumeFactor[static_cast<std::size_t>(it.entry)];
-    ps.push_back(it.p.x(), it.p.y(), it.p.z(), 0, 0, 0, rho, p, m, nextId++, type,
-                 static_cast<std::uint16_t>(it.entry));
-    r.groups[static_cast<std::size_t>(it.entry)].count++;
+    ps.push_back(it.p.x(), it.p.y(), it.p.z(), 0, 0, 0, rho, p, mass * s.volumeFactor, nextId++, s.type,
+                 static_cast<std::uint16_t>(it.group));
+    r.groups[static_cast<std::size_t>(it.group)].count++;
   }
   domainBox(&setup, ps, r.domainMin, r.domainMax);
   return r;

@@ -1,7 +1,7 @@
 #pragma once
 // Builds the initial particle set of a case from system/setupDict (what setupCase does):
-// geometry entries applied in order, each as fluid, wall, structure or cut; hydrostatic
-// initial density (formulas.md (e)); mass rho0·dx^dim; ids unique.
+// geometry entries applied in order, each as fluid, wall, structure, paddle or cut (see
+// docs/geometry.md); hydrostatic initial density (formulas.md (e)); mass rho0·dx^dim; ids unique.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -12,6 +12,7 @@
 
 namespace sph {
 
+// One group of particles: an entry, or one plate of a paddle entry (3D: "<entry>_<k>").
 struct GroupSummary {
   std::string name, role;
   std::size_t count = 0;
@@ -29,7 +30,9 @@ struct CaseBuildResult {
 // grown by 10 % of its extent (and by its height upward, for splashes).
 void domainBox(const Dictionary* setupDict, const ParticleStore& ps, Vec3& min, Vec3& max);
 
+// Surfaces are read from caseDir/constant/geometry; an empty caseDir means the folder above
+// the setupDict's system/ folder (or the current folder).
 CaseBuildResult buildCase(const Dictionary& setupDict, const Dictionary& sphProperties,
-                          const PhysicalProperties& phys);
+                          const PhysicalProperties& phys, std::filesystem::path caseDir = {});
 
 }  // namespace sph

@@ -17,7 +17,8 @@ ColumnTops::ColumnTops(const std::vector<Vec3>& fluid, double dx, int dimension)
   long imin = std::numeric_limits<long>::max(), imax = std::numeric_limits<long>::min();
   long jmin = imin, jmax = imax;
   for (const auto& p : fluid) {
-    const long i = std::lround(std::floor(p.x() / dx)), j = dimension == 3 ? std::lround(std::floor(p.y() / dx)) : 0;
+    const long i = std::lround(std::floor(p.x() / dx)),
+               j = dimension == 3 ? std::lround(std::floor(p.y() / dx)) : 0;
     imin = std::min(imin, i), imax = std::max(imax, i), jmin = std::min(jmin, j), jmax = std::max(jmax, j);
   }
   i0_ = imin, j0_ = jmin, ni_ = imax - imin + 1, nj_ = jmax - jmin + 1;
@@ -42,7 +43,8 @@ double ColumnTops::levelAbove(const Vec3& p, double radius) const {
   const long r = static_cast<long>(std::ceil(radius / dx_));
   const long ic = std::lround(std::floor(p.x() / dx_)) - i0_;
   const long jc = (dimension_ == 3 ? std::lround(std::floor(p.y() / dx_)) : 0) - j0_;
-  for (long j = std::max(0L, jc - (dimension_ == 3 ? r : 0)); j <= std::min(nj_ - 1, jc + (dimension_ == 3 ? r : 0)); ++j)
+  for (long j = std::max(0L, jc - (dimension_ == 3 ? r : 0));
+       j <= std::min(nj_ - 1, jc + (dimension_ == 3 ? r : 0)); ++j)
     for (long i = std::max(0L, ic - r); i <= std::min(ni_ - 1, ic + r); ++i) {
       const double t = top_[static_cast<std::size_t>(j * ni_ + i)];
       if (!std::isnan(t) && t > p.z()) level = std::isnan(level) ? t : std::max(level, t);

@@ -12,9 +12,9 @@ namespace sph {
 std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension);
 
 struct WallLayout {
-  int layers = 2;              // number of boundary layers
-  double layerSpacing = 1.0;   // normal distance between layers, in units of dx
-  bool stagger = true;         // odd layers shifted by dx/2 along the face
+  int layers = 2;             // number of boundary layers
+  double layerSpacing = 1.0;  // normal distance between layers, in units of dx
+  bool stagger = true;        // odd layers shifted by dx/2 along the face
   // Faces without wall, index 0..5 = xMin xMax yMin yMax zMin zMax (2D ignores y faces).
   std::array<bool, 6> open{};
 };

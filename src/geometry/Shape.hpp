@@ -1,8 +1,10 @@
 #pragma once
 // Geometry entries of system/setupDict (run-time selected by `type`): a shape knows its
 // inside, its bounding box, and how to lay fluid and boundary particles.
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/Dictionary.hpp"
@@ -14,7 +16,8 @@ namespace sph {
 struct LatticeContext {
   double dx = 0;
   int dimension = 3;
-  WallLayout wallLayout;  // defaults from setupDict's wallLayout, overridable per entry
+  WallLayout wallLayout;                // defaults from setupDict's wallLayout, overridable per entry
+  std::filesystem::path caseDir = ".";  // surfaces are read from caseDir/constant/geometry
 };
 
 class Shape {
@@ -32,6 +35,8 @@ class Shape {
   // so that layers closer than dx carry proportionally less mass (V = m / rho stays the
   // volume each particle stands for).
   virtual double boundaryVolumeFactor() const { return 1.0; }
+  // Bounding box (min, max) of the shape's inside.
+  virtual std::pair<Vec3, Vec3> bounds() const = 0;
 
   static std::unique_ptr<Shape> create(const Dictionary& d, const LatticeContext& ctx);
 };

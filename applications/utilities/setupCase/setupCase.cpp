@@ -1,4 +1,6 @@
 // setupCase: builds the initial particles 0/particles.h5 from system/setupDict.
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -12,6 +14,14 @@
 
 using namespace sph;
 
+namespace {
+double peakResidentMiB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // kilobytes on Linux
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   return runProgram([&] {
     ArgList args("setupCase", "Builds the initial particle set 0/particles.h5 from system/setupDict.");
@@ -22,7 +32,7 @@ int main(int argc, char** argv) {
     const Dictionary sphProps = Dictionary::read(cd.constant("sphProperties"));
     const Dictionary physDict = Dictionary::read(cd.constant("physicalProperties"));
     const PhysicalProperties phys = PhysicalProperties::read(physDict);
-    CaseBuildResult r = buildCase(setup, sphProps, phys);
+    CaseBuildResult r = buildCase(setup, sphProps, phys, cd.root());
     setup.warnUnused(std::cerr);
 
     const ParticleStore& ps = r.particles;
@@ -33,11 +43,14 @@ int main(int argc, char** argv) {
     if (r.droppedNearWalls)
       std::cout << "  " << r.droppedNearWalls
                 << " fluid particles dropped: closer than minWallDistance·dx to a boundary particle\n";
-    std::cout << "  total " << ps.size() << " particles (fluid " << ps.count(ParticleType::fluid) << ")\n";
+    std::cout << "  total " << ps.size() << " particles (fluid " << ps.count(ParticleType::fluid) << ", wall "
+              << ps.count(ParticleType::wall) << ", paddle " << ps.count(ParticleType::paddle)
+              << ", structure " << ps.count(ParticleType::structure) << ")\n";
     // Store: 3 positions (f64), 3 velocities, density, pressure, mass (real), id, type, group.
     const double bytes = 3 * 8.0 + 6 * sizeof(real) + 8 + 1 + 2;
     std::cout << "  memory of the particle store " << std::setprecision(3) << ps.size() * bytes / 1048576.0
-              << " MiB (" << bytes << " bytes per particle)\n";
+              << " MiB (" << bytes << " bytes per particle); setupCase's peak resident memory "
+              << peakResidentMiB() << " MiB\n";
     std::cout << "  domain (" << r.domainMin.transpose() << ") (" << r.domainMax.transpose() << ")\n";
     std::cout << "  tallest fluid column " << r.Hmax << " m, c0 = " << r.c0
               << " m/s, suggested initial deltaT = " << 0.2 * r.h / r.c0 << " s (CFL 0.2)\n";

@@ -47,7 +47,9 @@ bool BoxShape::inside(const Vec3& p) const {
   return true;
 }
 
-std::vector<Vec3> BoxShape::fluidPoints() const { return fillBoxLattice(min_, max_, ctx_.dx, ctx_.dimension); }
+std::vector<Vec3> BoxShape::fluidPoints() const {
+  return fillBoxLattice(min_, max_, ctx_.dx, ctx_.dimension);
+}
 
 std::vector<Vec3> BoxShape::containerWallPoints() const {
   return boxWallLattice(min_, max_, ctx_.dx, ctx_.dimension, ctx_.wallLayout);

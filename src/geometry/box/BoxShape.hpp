@@ -13,6 +13,7 @@ class BoxShape : public Shape {
   std::vector<Vec3> containerWallPoints() const override;
   std::vector<Vec3> solidBodyPoints() const override;
   double boundaryVolumeFactor() const override { return ctx_.wallLayout.layerSpacing; }
+  std::pair<Vec3, Vec3> bounds() const override { return {min_, max_}; }
 
  private:
   Vec3 min_, max_;

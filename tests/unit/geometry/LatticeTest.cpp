@@ -207,10 +207,12 @@ TEST(CaseBuilder, ErrorsNameTheKey) {
     EXPECT_EQ(e.key(), "dimension");
   }
   try {
-    build("dimension 2; dx 0.1; geometry { a { type sphere; role fluid; } }");
+    build("dimension 2; dx 0.1; geometry { a { type sphre; role fluid; } }");
     FAIL();
   } catch (const FatalIOError& e) {
-    EXPECT_NE(std::string(e.what()).find("valid: box"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("valid: box cylinder halfSpace polygon sphere surface"),
+              std::string::npos)
+        << e.what();
   }
   try {
     build("dimension 2; dx 0.1; geometry { a { type box; role water; min (0 0 0); max (1 0 1); } }");

@@ -1,0 +1,60 @@
+#pragma once
+// A shape given by its signed distance (negative inside): the common machinery of the
+// primitives and of imported surfaces. Fluid is the global lattice (i + 1/2)·dx inside the
+// shape; boundary particles lie on offset surfaces at (1/2 + k·layerSpacing)·dx outside
+// (a container) or inside (a solid body) the surface, k = 0 .. layers−1, as the box's layers
+// (the paper's staggered layers, §2.3.1): lattice points within dx/2 of each offset surface
+// are projected onto it along the distance gradient, odd layers from the lattice shifted by
+// dx/2 (staggered); points closer than dx/2 to another of the same layer are merged, and a few
+// relaxation steps (neighbours closer than 1.05 dx push apart along the surface) even out the
+// cover where the projection of the lattice is uneven (surfaces oblique to the axes). On
+// faces along the axes the layers are the box's lattice layers, untouched.
+#include <utility>
+
+#include "geometry/Shape.hpp"
+
+namespace sph {
+
+class ImplicitShape : public Shape {
+ public:
+  // Reads the entry's wallLayout overrides (layers, layerSpacing, stagger).
+  ImplicitShape(const Dictionary& d, const LatticeContext& ctx);
+
+  virtual double signedDistance(const Vec3& p) const = 0;  // < 0 inside
+  // Signed distance where it is below `band` in magnitude; any value of magnitude >= band
+  // (or NaN) elsewhere. Surfaces use it to skip the far field cheaply.
+  virtual double signedDistanceNear(const Vec3& p, double /*band*/) const { return signedDistance(p); }
+  // Unit gradient of the signed distance (the outward normal of the level set through p);
+  // by default central differences.
+  virtual Vec3 gradient(const Vec3& p) const;
+  // Both at once near the surface (surfaces share the nearest-point query).
+  virtual double distanceAndGradient(const Vec3& p, Vec3& g) const {
+    g = gradient(p);
+    return signedDistance(p);
+  }
+
+  bool inside(const Vec3& p) const override;
+  std::vector<Vec3> fluidPoints() const override;
+  std::vector<Vec3> containerWallPoints() const override { return offsetLayers(+1); }
+  std::vector<Vec3> solidBodyPoints() const override { return offsetLayers(-1); }
+  double boundaryVolumeFactor() const override { return ctx_.wallLayout.layerSpacing; }
+  std::pair<Vec3, Vec3> bounds() const override { return {lo_, hi_}; }
+
+ protected:
+  void setBounds(const Vec3& lo, const Vec3& hi);
+  // Shapes cut by their bounds (a half-space within a box): no layers beyond the bounds.
+  virtual bool clippedByBounds() const { return false; }
+  bool inBounds(const Vec3& p) const;
+  LatticeContext ctx_;
+
+ private:
+  std::vector<Vec3> offsetLayers(double side) const;
+  bool project(Vec3& p, double d) const;  // onto the offset surface at signed distance d
+  void relax(std::vector<Vec3>& layer, double d) const;
+  Vec3 lo_ = Vec3::Zero(), hi_ = Vec3::Zero();
+};
+
+// Reads layers, layerSpacing and stagger from an entry over the defaults `w`.
+WallLayout readWallLayout(const Dictionary& d, WallLayout w);
+
+}  // namespace sph

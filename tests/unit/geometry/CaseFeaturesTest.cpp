@@ -1,0 +1,143 @@
+// Issue 4: the fill rule (fluid below a level inside the tank, minus structures) with its
+// hydrostatic density, wave-maker paddles split into plates, beaches (walls with their layers
+// inside the shape), and primitives as walls in 2D.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include "GeometryTestUtils.hpp"
+
+using namespace sph;
+using namespace sph::test;
+
+TEST(CaseFeatures, FluidBelowLevelMinusStructuresWithHydrostaticDensity) {
+  auto r = buildFrom(
+      "dimension 3; dx 0.02; geometry {"
+      " pile { type cylinder; role structure; point1 (0.5 0.3 -0.1); point2 (0.5 0.3 0.6); radius 0.1; }"
+      " tank { type box; role wall; min (0 0 0); max (1 0.6 0.5); open (zMax); }"
+      " water { type box; role fluid; min (0 0 0); max (1 0.6 0.5); level 0.34; } }");
+  const ParticleStore& ps = r.particles;
+  const double B = r.c0 * r.c0 * 1000 / 7;
+  std::size_t fluid = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.type[i] != 0) continue;
+    ++fluid;
+    ASSERT_LT(ps.z[i], 0.34);
+    ASSERT_GT(std::hypot(ps.x[i] - 0.5, ps.y[i] - 0.3), 0.1) << "fluid inside the structure";
+    // Tait-consistent with the level: p = rho0 g (level - z) (formulas.md (e)).
+    ASSERT_NEAR(B * (std::pow(ps.rho[i] / 1000, 7) - 1), 1000 * 9.81 * (0.34 - ps.z[i]),
+                1e-6 * 1000 * 9.81 * 0.34);
+  }
+  // Volume below the level minus the pile, within 2 % (fluid closer than 0.75 dx to the
+  // pile's layers is dropped: about dx/2 around it).
+  const double V = 1 * 0.6 * 0.34 - std::numbers::pi * 0.01 * 0.34;
+  std::printf("  fluid volume / (tank below level - pile) = %.4f\n", fluid * 8e-6 / V);
+  EXPECT_NEAR(fluid * 8e-6 / V, 1.0, 0.02);
+  EXPECT_GT(r.groups[0].count, 1000u);
+  EXPECT_EQ(r.groups[0].role, "structure");
+}
+
+TEST(CaseFeatures, PaddleIsSplitIntoPlatesFiveDxWide) {
+  auto r = buildFrom(
+      "dimension 3; dx 0.02; geometry {"
+      " tank { type box; role wall; min (0 0 0); max (2 1 0.6); open (xMin zMax); }"
+      " paddle { type box; role paddle; min (-0.04 0 0); max (0 1 0.6); }"
+      " water { type box; role fluid; min (0 0 0); max (2 1 0.6); level 0.4; } }");
+  const ParticleStore& ps = r.particles;
+  ASSERT_EQ(r.groups.size(), 12u);  // tank, 10 plates, water
+  std::map<int, std::pair<double, double>> span;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.type[i] != static_cast<std::uint8_t>(ParticleType::paddle)) continue;
+    const int plate = ps.group[i] - 1;
+    ASSERT_GE(plate, 0);
+    ASSERT_LT(plate, 10);
+    ASSERT_EQ(ps.groupNames[ps.group[i]], "paddle_" + std::to_string(plate));
+    auto [it, fresh] = span.try_emplace(plate, ps.y[i], ps.y[i]);
+    it->second.first = std::min(it->second.first, ps.y[i]),
+    it->second.second = std::max(it->second.second, ps.y[i]);
+  }
+  ASSERT_EQ(span.size(), 10u);
+  for (const auto& [k, s] : span) {  // each plate within its 0.1 m band of y
+    EXPECT_GE(s.first, 0.1 * k);
+    EXPECT_LE(s.second, 0.1 * (k + 1));
+    EXPECT_EQ(r.groups[static_cast<std::size_t>(k + 1)].count, 5u * 2 * 30)
+        << k;  // 5 in y × 2 layers × 30 in z
+  }
+  auto w = buildFrom(
+      "dimension 3; dx 0.02; geometry { paddle { type box; role paddle; min (-0.04 0 0); max (0 1 0.6); "
+      "plateWidth 0.25; }"
+      " water { type box; role fluid; min (0 0 0); max (2 1 0.6); level 0.4; } }");
+  EXPECT_EQ(w.groups.size(), 5u);
+}
+
+TEST(CaseFeatures, SlopingBeachIsAWallWithLayersBelowThePlane) {
+  // 2D: a 1:5 beach from x = 1 (z = 0) up, in a tank; fluid below z = 0.3.
+  auto r = buildFrom(
+      "dimension 2; dx 0.01; geometry {"
+      " tank  { type box; role wall; min (0 0 0); max (3 0 0.6); open (zMax); }"
+      " beach { type halfSpace; role wall; wallSide inside; point (1 0 0); normal (-0.2 0 1);"
+      " min (1 0 0); max (3 0 0.6); }"
+      " water { type box; role fluid; min (0 0 0); max (3 0 0.6); level 0.3; } }");
+  const ParticleStore& ps = r.particles;
+  const Vec3 n = Vec3(-0.2, 0, 1).normalized();
+  std::size_t beach = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const Vec3 p(ps.x[i], ps.y[i], ps.z[i]);
+    const double s = (p - Vec3(1, 0, 0)).dot(n);  // height above the beach plane
+    if (ps.group[i] == 1) {
+      ++beach;
+      EXPECT_EQ(ps.type[i], static_cast<std::uint8_t>(ParticleType::wall));
+      const double k = (-s / 0.01 - 0.5);  // layers at dx/2 and 3dx/2 below the plane
+      EXPECT_NEAR(k, std::round(k), 1e-6);
+    }
+    if (ps.type[i] == 0 && p.x() > 1) {
+      EXPECT_GT(s, 0.0) << "fluid under the beach at " << p.transpose();
+    }
+  }
+  EXPECT_NEAR(beach, 2 * 2.0 * std::sqrt(1 + 0.04) / 0.01, 20);  // two layers along the 2.04 m slope
+  EXPECT_GE(minDistance(positions(ps, true), positions(ps, false), 0.02), 0.5 * 0.01);
+}
+
+TEST(CaseFeatures, PolygonTankIn2D) {
+  // A trapezoidal tank (sloping right side) as a wall, filled to 0.2 m.
+  auto r = buildFrom(
+      "dimension 2; dx 0.01; geometry {"
+      " tank  { type polygon; role wall; points ((0 0 0) (1 0 0) (1.4 0 0.4) (0 0 0.4)); }"
+      " water { type polygon; role fluid; points ((0 0 0) (1 0 0) (1.4 0 0.4) (0 0 0.4)); level 0.2; } }");
+  const auto fluid = positions(r.particles, true), wall = positions(r.particles, false);
+  EXPECT_GE(minDistance(fluid, wall, 0.02), 0.5 * 0.01);
+  const double area = 0.2 * (1 + 1.2) / 2;  // the trapezoid below z = 0.2
+  EXPECT_NEAR(fluid.size() * 1e-4 / area, 1.0, 0.05);
+}
+
+TEST(CaseFeatures, CutRemovesASphereFromTheWater) {
+  // 3D: a box of water minus a sphere of radius 0.1 (dx = R/20): the volume removed within 1 %.
+  auto whole = buildFrom(
+      "dimension 3; dx 0.005; geometry { water { type box; role fluid; min (0 0 0); max (0.3 0.3 0.3); } }");
+  auto cut = buildFrom(
+      "dimension 3; dx 0.005; geometry { water { type box; role fluid; min (0 0 0); max (0.3 0.3 0.3); }"
+      " hole { type sphere; role cut; centre (0.15 0.15 0.15); radius 0.1; } }");
+  const double removed = (whole.particles.size() - cut.particles.size()) * std::pow(0.005, 3);
+  EXPECT_NEAR(removed / (4.0 / 3 * std::numbers::pi * 1e-3), 1.0, 0.01);
+}
+
+TEST(CaseFeatures, PaddleIn2DIsOnePlate) {
+  auto r = buildFrom(
+      "dimension 2; dx 0.01; geometry { paddle { type box; role paddle; min (-0.02 0 0); max (0 0 0.5); }"
+      " water { type box; role fluid; min (0 0 0); max (1 0 0.5); level 0.3; } }");
+  ASSERT_EQ(r.particles.groupNames, (std::vector<std::string>{"paddle", "water"}));
+  EXPECT_EQ(r.groups[0].count, 2u * 50);
+  EXPECT_EQ(r.particles.type[0], static_cast<std::uint8_t>(ParticleType::paddle));
+}
+
+TEST(CaseFeatures, SurfaceIn2DIsItsSectionByTheYZeroPlane) {
+  // A box STL spanning y in [-0.5, 0.5]: in 2D its section is the rectangle 0.4 m x 0.2 m.
+  const auto dir = caseFolder("surface2D");
+  writeStlAscii(dir / "constant/geometry/block.stl", cube({0.1f, -0.5f, 0.1f}, {0.5f, 0.5f, 0.3f}));
+  auto r = buildFrom("dimension 2; dx 0.01; geometry { b { type surface; role fluid; file \"block.stl\"; } }",
+                     dir);
+  EXPECT_EQ(r.particles.count(ParticleType::fluid), 40u * 20u);
+  for (std::size_t i = 0; i < r.particles.size(); ++i) ASSERT_EQ(r.particles.y[i], 0.0);
+}

@@ -1,0 +1,263 @@
+// Issue 4, must show "walls": layer count and spacing on curved walls; minimum fluid–wall
+// distance >= dx/2; no hole: a fluid particle near a wall sees as much boundary in its kernel
+// as next to a flat box wall (kernel sums, Wendland C2, h = 1.5 dx).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include "GeometryTestUtils.hpp"
+
+using namespace sph;
+using namespace sph::test;
+
+namespace {
+
+std::vector<Vec3> boundary(const ParticleStore& ps) { return positions(ps, false); }
+
+// Boundary kernel sum sum_j V_j W_ij (V = m / rho0) at a point `delta` from a flat wall of
+// the default layout (layers at dx/2 and 3dx/2, the second staggered), the smallest over the
+// point's positions along the wall.
+double flatWallSum(double delta, double dx, double h) {
+  double worst = 1e300;
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) {
+      const Vec3 x(a * dx / 4, b * dx / 4, delta);
+      double s = 0;
+      for (int layer = 0; layer < 2; ++layer)
+        for (int i = -5; i <= 5; ++i)
+          for (int j = -5; j <= 5; ++j) {
+            const double o = layer == 0 ? 0.5 * dx : 0.0;
+            const Vec3 q(i * dx + o, j * dx + o, -(0.5 + layer) * dx);
+            s += dx * dx * dx * wendland((x - q).norm(), h, 3);
+          }
+      worst = std::min(worst, s);
+    }
+  return worst;
+}
+
+// Boundary support of each fluid particle within dx of the wall's surface (wallDistance < 0 on
+// the fluid's side): its boundary kernel sum over that of a flat wall at the same distance.
+// 1 at a flat wall; on curved walls the projected layers are less even (0.8 measured on a
+// sphere tank of radius 20 dx), and a convex body curves away from the fluid; a hole in the
+// layers makes it much smaller (0.5). Returns the smallest ratio (of every `stride`-th particle).
+template <class Distance>
+double minBoundarySupport(const ParticleStore& ps, double h, const Distance& wallDistance, int stride = 1,
+                          std::size_t* nNear = nullptr) {
+  std::vector<Vec3> wall;
+  std::vector<double> vol;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.type[i] != 0) wall.emplace_back(ps.x[i], ps.y[i], ps.z[i]), vol.push_back(ps.mass[i] / 1000);
+  Grid g(wall, 2 * h);
+  double worst = 1e300;
+  std::size_t n = 0, fluidIndex = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.type[i] != 0 || fluidIndex++ % stride != 0) continue;
+    const Vec3 x(ps.x[i], ps.y[i], ps.z[i]);
+    const double delta = -wallDistance(x);
+    if (delta > ps.dx) continue;
+    double b = 0;
+    g.forNear(x, [&](std::size_t j, const Vec3& q) { b += vol[j] * wendland((x - q).norm(), h, 3); });
+    worst = std::min(worst, b / flatWallSum(std::max(delta, 0.0), ps.dx, h));
+    ++n;
+  }
+  if (nNear) *nNear = n;
+  return worst;
+}
+
+double sphereDistance(const Vec3& y) { return y.norm() - 0.2; }
+
+}  // namespace
+
+TEST(ShapeWall, SphereTankLayersLieAtTheirOffsetsWithoutHoles) {
+  const double R = 0.2, dx = 0.01;
+  for (const auto& [layers, spacing] : {std::pair{2, 1.0}, std::pair{3, 0.5}}) {
+    char s[300];
+    std::snprintf(s, sizeof s,
+                  "dimension 3; dx 0.01; wallLayout { layers %d; layerSpacing %g; } geometry {"
+                  " tank { type sphere; role wall; centre (0 0 0); radius 0.2; }"
+                  " water { type sphere; role fluid; centre (0 0 0); radius 0.2; } }",
+                  layers, spacing);
+    auto r = buildFrom(s);
+    std::vector<std::vector<Vec3>> layer(layers);
+    for (const auto& p : boundary(r.particles)) {
+      const double k = ((p.norm() - R) / dx - 0.5) / spacing;  // layer index from the offset
+      ASSERT_NEAR(k, std::round(k), 1e-6) << "off the layers at " << p.transpose();
+      ASSERT_GE(k, -0.5);
+      ASSERT_LT(k, layers - 0.5);
+      layer[static_cast<std::size_t>(std::lround(k))].push_back(p);
+    }
+    for (int k = 0; k < layers; ++k) {
+      const double Rk = R + (0.5 + k * spacing) * dx, area = 4 * std::numbers::pi * Rk * Rk;
+      const auto& L = layer[static_cast<std::size_t>(k)];
+      std::printf("  layers %d spacing %g: layer %d at R + %.2f dx, %zu particles, area/dx^2 = %.0f\n",
+                  layers, spacing, k, (0.5 + k * spacing), L.size(), area / (dx * dx));
+      // About one particle per dx² of the layer's surface; none closer than dx/2 to another.
+      EXPECT_NEAR(L.size() / (area / (dx * dx)), 1.0, 0.15);
+      EXPECT_GE(minDistance(L, L.size() > 1 ? std::vector<Vec3>(L.begin() + 1, L.end()) : L, dx) +
+                    (L.size() > 1 ? 0 : dx),
+                0.0);
+      Grid g(L, dx);
+      std::size_t tooClose = 0;
+      for (std::size_t i = 0; i < L.size(); ++i)
+        g.forNear(L[i],
+                  [&](std::size_t j, const Vec3& q) { tooClose += j != i && (L[i] - q).norm() < 0.5 * dx; });
+      EXPECT_EQ(tooClose, 0u);
+      // No hole: every point of the layer's surface has a particle of the layer within 0.8 dx.
+      std::mt19937 rng(7);
+      std::normal_distribution<double> n01;
+      double worst = 0;
+      for (int t = 0; t < 5000; ++t) {
+        const Vec3 q = Vec3(n01(rng), n01(rng), n01(rng)).normalized() * Rk;
+        double d = 1e300;
+        g.forNear(q, [&](std::size_t, const Vec3& p) { d = std::min(d, (p - q).norm()); });
+        worst = std::max(worst, d);
+      }
+      std::printf("    largest distance from the layer's surface to its nearest particle %.3f dx\n",
+                  worst / dx);
+      EXPECT_LT(worst, 0.9 * dx);
+    }
+  }
+}
+
+TEST(ShapeWall, TiltedCylinderStructureLayersInside) {
+  const double dx = 0.01, R = 0.1;
+  auto r = buildFrom(
+      "dimension 3; dx 0.01; geometry { pile { type cylinder; role structure; point1 (0 0 0); point2 (0.2 "
+      "0.1 0.4);"
+      " radius 0.1; } water { type box; role fluid; min (1 1 1); max (1.1 1.1 1.1); } }");
+  const Vec3 a = Vec3(0.2, 0.1, 0.4);
+  const Vec3 u = a.normalized();
+  std::size_t counts[2] = {0, 0};
+  EXPECT_EQ(r.particles.type[0], static_cast<std::uint8_t>(ParticleType::structure));
+  for (const auto& p : boundary(r.particles)) {
+    const double t = p.dot(u), dr = (p - t * u).norm() - R, da = std::abs(t - a.norm() / 2) - a.norm() / 2;
+    const double sd = std::max(dr, da);  // inside: the signed distance of a capped cylinder
+    const double k = -sd / dx - 0.5;
+    ASSERT_NEAR(k, std::round(k), 1e-4) << p.transpose();
+    ASSERT_TRUE(std::lround(k) == 0 || std::lround(k) == 1) << k;
+    counts[std::lround(k)]++;
+  }
+  EXPECT_GT(counts[0], 0u);
+  EXPECT_GT(counts[1], 0u);
+}
+
+TEST(ShapeWall, FluidKeepsHalfDxFromEveryWallAndEntriesNeverOverlap) {
+  const auto dir = caseFolder("wallDistance");
+  writeStlBinary(dir / "constant/geometry/ring.stl", torus(0.12, 0.05, 120, 60));
+  const std::vector<std::string> scenes = {
+      "geometry { tank { type sphere; role wall; centre (0 0 0); radius 0.2; }"
+      " water { type sphere; role fluid; centre (0 0 0); radius 0.2; level 0.1; } }",
+      "geometry { tank { type box; role wall; min (-0.3 -0.3 0); max (0.3 0.3 0.4); open (zMax); }"
+      " pile { type cylinder; role structure; point1 (0 0 -0.05); point2 (0.1 0.05 0.45); radius 0.06; }"
+      " water { type box; role fluid; min (-0.3 -0.3 0); max (0.3 0.3 0.4); level 0.25; } }",
+      "geometry { tank { type box; role wall; min (-0.3 -0.3 0); max (0.3 0.3 0.4); open (zMax); }"
+      " water { type box; role fluid; min (-0.3 -0.3 0); max (0.3 0.3 0.4); level 0.3; }"
+      " ring { type surface; role structure; file \"ring.stl\"; rotate (30 0 0); translate (0 0 0.18); } }"};
+  for (const auto& scene : scenes) {
+    auto r = buildFrom("dimension 3; dx 0.01; " + scene, dir);
+    const double d = minDistance(positions(r.particles, true), boundary(r.particles), 0.02);
+    std::printf("  min fluid-wall distance %.3f dx (%zu fluid, %zu boundary)\n", d / 0.01,
+                r.particles.count(ParticleType::fluid),
+                r.particles.size() - r.particles.count(ParticleType::fluid));
+    EXPECT_GE(d, 0.5 * 0.01);
+    // Particles of different entries: none closer than dx/2.
+    const ParticleStore& ps = r.particles;
+    std::vector<Vec3> all;
+    for (std::size_t i = 0; i < ps.size(); ++i) all.emplace_back(ps.x[i], ps.y[i], ps.z[i]);
+    Grid g(all, 0.01);
+    std::size_t overlaps = 0;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      g.forNear(all[i], [&](std::size_t j, const Vec3& q) {
+        overlaps += ps.group[j] != ps.group[i] && (all[i] - q).norm() < 0.5 * 0.01;
+      });
+    EXPECT_EQ(overlaps, 0u);
+  }
+}
+
+TEST(ShapeWall, KernelSumsShowFullBoundarySupportNearCurvedWalls) {
+  const double h = 1.5 * 0.01;
+  const auto dir = caseFolder("kernelSums");
+  writeStlAscii(dir / "constant/geometry/ring.stl", torus(0.12, 0.06, 160, 80));
+  {  // The reference: a box tank's flat walls, away from its edges.
+    auto r = buildFrom(
+        "dimension 3; dx 0.01; geometry { tank { type box; role wall; min (0 0 0); max (0.2 0.2 0.2); }"
+        " water { type box; role fluid; min (0 0 0); max (0.2 0.2 0.2); } }");
+    const double s = minBoundarySupport(r.particles, h, [](const Vec3& y) {
+      const Vec3 c = y.cwiseMax(Vec3::Zero()).cwiseMin(Vec3::Constant(0.2));
+      const double inner = std::min({y.x(), y.y(), y.z(), 0.2 - y.x(), 0.2 - y.y(), 0.2 - y.z()});
+      return (y - c).norm() > 0 ? (y - c).norm() : -inner;
+    });
+    std::printf("  box tank: smallest boundary support %.4f\n", s);
+    EXPECT_GT(s, 0.8);
+  }
+  {
+    auto r = buildFrom(
+        "dimension 3; dx 0.01; geometry { tank { type sphere; role wall; centre (0 0 0); radius 0.2; }"
+        " water { type sphere; role fluid; centre (0 0 0); radius 0.2; } }");
+    std::size_t n = 0;
+    const double s = minBoundarySupport(r.particles, h, sphereDistance, 3, &n);
+    std::printf("  sphere tank: smallest boundary support of %zu fluid particles %.4f\n", n, s);
+    EXPECT_GT(s, 0.75);
+  }
+  {
+    const Vec3 a(0.1, 0.1, 0.3);
+    auto r = buildFrom(
+        "dimension 3; dx 0.01; geometry { tank { type cylinder; role wall; point1 (0 0 0); point2 (0.1 0.1 "
+        "0.3);"
+        " radius 0.12; } water { type cylinder; role fluid; point1 (0 0 0); point2 (0.1 0.1 0.3); radius "
+        "0.12; } }");
+    std::size_t n = 0;
+    const double s = minBoundarySupport(
+        r.particles, h,
+        [&](const Vec3& y) {
+          const Vec3 u = a.normalized();
+          const double t = y.dot(u), dr = (y - t * u).norm() - 0.12,
+                       da = std::abs(t - a.norm() / 2) - a.norm() / 2;
+          return std::min(std::max(dr, da), 0.0) + std::hypot(std::max(dr, 0.0), std::max(da, 0.0));
+        },
+        3, &n);
+    std::printf("  tilted cylinder tank: smallest boundary support of %zu fluid particles %.4f\n", n, s);
+    EXPECT_GT(s, 0.75);
+  }
+  {
+    auto r = buildFrom(
+        "dimension 3; dx 0.01; geometry { water { type box; role fluid; min (-0.3 -0.3 -0.2); max (0.3 0.3 "
+        "0.2); }"
+        " ring { type surface; role structure; file \"ring.stl\"; rotate (30 0 0); } }",
+        dir);
+    const Eigen::Matrix3d back =
+        Eigen::AngleAxisd(-30 * std::numbers::pi / 180, Vec3::UnitX()).toRotationMatrix();
+    std::size_t n = 0;
+    const double s = minBoundarySupport(
+        r.particles, h,
+        [&](const Vec3& y) {
+          const Vec3 l = back * y;                                           // the torus' own frame
+          return 0.06 - std::hypot(std::hypot(l.x(), l.y()) - 0.12, l.z());  // > 0 inside the body
+        },
+        3, &n);
+    std::printf("  STL torus structure: smallest boundary support of %zu fluid particles %.4f\n", n, s);
+    // A convex body of radius 6 dx curves away from the fluid: less support than a flat wall
+    // by its shape (a sphere of radius 6 dx: 0.71, 10 dx: 0.78, 20 dx: 0.80).
+    EXPECT_GT(s, 0.6);
+  }
+}
+
+TEST(ShapeWall, KernelSumDetectsAHoleInTheWall) {
+  // The check can fail: a hole of radius 1.5 dx in the sphere tank's layers.
+  const double h = 1.5 * 0.01;
+  auto r = buildFrom(
+      "dimension 3; dx 0.01; geometry { tank { type sphere; role wall; centre (0 0 0); radius 0.2; }"
+      " water { type sphere; role fluid; centre (0 0 0); radius 0.2; } }");
+  ParticleStore& ps = r.particles;
+  std::vector<std::uint8_t> hole(ps.size(), 0);
+  const Vec3 c(0, 0, -0.21);
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    hole[i] = ps.type[i] != 0 && (Vec3(ps.x[i], ps.y[i], ps.z[i]) - c).norm() < 1.5 * 0.01;
+  ps.eraseFlagged(hole);
+  const double s = minBoundarySupport(ps, h, sphereDistance);
+  std::printf("  sphere tank with a hole: smallest boundary support %.4f\n", s);
+  EXPECT_LT(s, 0.75);
+}
