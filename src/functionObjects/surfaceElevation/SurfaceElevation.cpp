@@ -19,6 +19,8 @@ bool isPunct(const Token& t, char c) {
   return t.kind == Token::Kind::punct && t.text.size() == 1 && t.text[0] == c;
 }
 
+}  // namespace
+
 // ((x y) (x y) ...) or N((x y) ...): horizontal points.
 std::vector<Vec3> readGauges(const Dictionary& dict, const std::string& key) {
   const std::vector<Token>& t = dict.getTokens(key);
@@ -40,8 +42,6 @@ std::vector<Vec3> readGauges(const Dictionary& dict, const std::string& key) {
   return out;
 }
 
-}  // namespace
-
 SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& dict,
                                    const FunctionObjectContext& ctx)
     : FunctionObject(name, dict, ctx), h_(ctx.h), dimension_(ctx.dimension) {
@@ -57,12 +57,14 @@ SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& di
   file_ = std::make_unique<ProbeFile>(outputDir() / "surfaceElevation.dat", "Gauge", gauges_, 2);
 }
 
+namespace {
+
+// The surface on the vertical through (xg, yg) (the method in the header); `col` is scratch.
 template <int Dim>
-double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) {
-  const WendlandC2<Dim> kernel(h_);
-  const double r2max = 4 * h_ * h_;
-  const double xg = gauges_[g].x(), yg = gauges_[g].y();
-  auto& col = column_[g];
+double surfaceLevel(const ParticleStore& ps, double xg, double yg, double h, double bedLevel, bool highest,
+                    std::vector<std::uint32_t>& col) {
+  const WendlandC2<Dim> kernel(h);
+  const double r2max = 4 * h * h;
   col.clear();
   double zTop = -std::numeric_limits<double>::infinity(), zLow = -zTop;
   for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -73,7 +75,7 @@ double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) {
     zTop = std::max(zTop, ps.z[i]);
     zLow = std::min(zLow, ps.z[i]);
   }
-  if (col.empty()) return bedLevel_;
+  if (col.empty()) return bedLevel;
   const auto phi = [&](double zq) {
     double s = 0;
     for (const std::uint32_t j : col) {
@@ -83,7 +85,7 @@ double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) {
     }
     return s;
   };
-  const double dx = ps.dx > 0 ? ps.dx : h_ / 1.5;
+  const double dx = ps.dx > 0 ? ps.dx : h / 1.5;
   const auto refine = [&](double lo, double hi) {  // phi(lo) >= 0.5 > phi(hi)
     for (int b = 0; b < bisections; ++b) {
       const double mid = 0.5 * (lo + hi);
@@ -91,19 +93,19 @@ double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) {
     }
     return 0.5 * (lo + hi);
   };
-  if (!highest_) {
+  if (!highest) {
     // Up from the lowest fluid: the first downward crossing after phi has reached 0.5.
     const double step = dx / 4;
     bool wet = false;
-    for (double z = zLow; z <= zTop + 2 * h_; z += step) {
+    for (double z = zLow; z <= zTop + 2 * h; z += step) {
       const bool in = phi(z) >= 0.5;
       if (in) wet = true;
       if (wet && !in) return refine(z - step, z);
     }
-    return bedLevel_;  // no water column reaches phi = 0.5
+    return bedLevel;  // no water column reaches phi = 0.5
   }
-  const double step = dx / 4, zStart = zTop + 2 * h_;  // phi(zStart) = 0
-  const long nSteps = long(std::ceil((zStart - (zLow - 2 * h_)) / step));
+  const double step = dx / 4, zStart = zTop + 2 * h;  // phi(zStart) = 0
+  const long nSteps = long(std::ceil((zStart - (zLow - 2 * h)) / step));
   for (long k = 1; k <= nSteps; ++k) {
     double lo = zStart - double(k) * step;
     if (phi(lo) < 0.5) continue;
@@ -114,15 +116,24 @@ double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) {
     }
     return 0.5 * (lo + hi);
   }
-  return bedLevel_;  // dry: no fluid column reaches phi = 0.5
+  return bedLevel;  // dry: no fluid column reaches phi = 0.5
+}
+
+}  // namespace
+
+double surfaceLevel(const ParticleStore& ps, double x, double y, const SurfaceSettings& settings,
+                    std::vector<std::uint32_t>& column) {
+  return settings.dimension == 2
+             ? surfaceLevel<2>(ps, x, y, settings.h, settings.bedLevel, settings.highest, column)
+             : surfaceLevel<3>(ps, x, y, settings.h, settings.bedLevel, settings.highest, column);
 }
 
 void SurfaceElevation::measure(const ParticleStore& ps) {
   const long n = long(gauges_.size());
 #pragma omp parallel for schedule(dynamic) if (ps.size() * gauges_.size() >= parallelFrom)
   for (long g = 0; g < n; ++g)
-    level_[std::size_t(g)] =
-        dimension_ == 2 ? surfaceAt<2>(ps, std::size_t(g)) : surfaceAt<3>(ps, std::size_t(g));
+    level_[std::size_t(g)] = surfaceLevel(ps, gauges_[std::size_t(g)].x(), gauges_[std::size_t(g)].y(),
+                                          {h_, bedLevel_, highest_, dimension_}, column_[std::size_t(g)]);
 }
 
 void SurfaceElevation::sample(const ParticleStore& ps, double time) {

@@ -29,6 +29,20 @@
 
 namespace sph {
 
+// The surface finder above as a free function (also used by the reflection function object):
+// the absolute z of the free surface on the vertical through (x, y), bedLevel where dry.
+struct SurfaceSettings {
+  double h = 0;          // smoothing length of the run
+  double bedLevel = 0;   // what a dry gauge reads
+  bool highest = false;  // surface highest (else bedConnected)
+  int dimension = 3;     // 2: x-z plane, y ignored
+};
+// `column` is scratch (the fluid within 2h of the line), kept by the caller to save allocations.
+double surfaceLevel(const ParticleStore& ps, double x, double y, const SurfaceSettings& settings,
+                    std::vector<std::uint32_t>& column);
+// The `gauges` list: ((x y) (x y) ...) or N((x y) ...), as (x y 0); errors at the key's line.
+std::vector<Vec3> readGauges(const Dictionary& dict, const std::string& key);
+
 class SurfaceElevation : public FunctionObject {
  public:
   SurfaceElevation(const std::string& name, const Dictionary& dict, const FunctionObjectContext& ctx);
@@ -44,9 +58,6 @@ class SurfaceElevation : public FunctionObject {
   void sample(const ParticleStore& ps, double time) override;
 
  private:
-  template <int Dim>
-  double surfaceAt(const ParticleStore& ps, std::size_t g);
-
   std::vector<Vec3> gauges_;
   std::optional<double> stillWaterLevel_;
   double bedLevel_ = 0, h_ = 0;
