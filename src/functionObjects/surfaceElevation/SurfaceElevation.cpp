@@ -19,6 +19,8 @@ bool isPunct(const Token& t, char c) {
   return t.kind == Token::Kind::punct && t.text.size() == 1 && t.text[0] == c;
 }
 
+}  // namespace
+
 // ((x y) (x y) ...) or N((x y) ...): horizontal points.
 std::vector<Vec3> readGauges(const Dictionary& dict, const std::string& key) {
   const std::vector<Token>& t = dict.getTokens(key);
@@ -40,8 +42,6 @@ std::vector<Vec3> readGauges(const Dictionary& dict, const std::string& key) {
   return out;
 }
 
-}  // namespace
-
 SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& dict,
                                    const FunctionObjectContext& ctx)
     : FunctionObject(name, dict, ctx), h_(ctx.h), dimension_(ctx.dimension) {
@@ -58,31 +58,50 @@ SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& di
     file_ = std::make_unique<ProbeFile>(outputDir() / "surfaceElevation.dat", "Gauge", gauges_, 2);
 }
 
-void SurfaceElevation::gatherColumn(const ParticleStore& ps, std::size_t g) {
-  const double r2max = 4 * h_ * h_;
-  const double xg = gauges_[g].x(), yg = gauges_[g].y();
-  auto& col = column_[g];
+void surfaceColumn(const ParticleStore& ps, double xg, double yg, const SurfaceSettings& s,
+                   std::vector<double>& col) {
+  const double r2max = 4 * s.h * s.h;
   col.clear();
   for (std::size_t i = 0; i < ps.owned(); ++i) {
     if (ps.type[i] != 0) continue;
-    const double ex = ps.x[i] - xg, ey = dimension_ == 2 ? 0.0 : ps.y[i] - yg;
+    const double ex = ps.x[i] - xg, ey = s.dimension == 2 ? 0.0 : ps.y[i] - yg;
     if (ex * ex + ey * ey >= r2max) continue;
     col.insert(col.end(), {ex, ey, ps.z[i], double(ps.mass[i]) / double(ps.rho[i])});
   }
 }
 
+void gatherColumns(std::vector<std::vector<double>>& columns, const Communicator* comm) {
+  if (!comm || comm->size() == 1) return;
+  // (count, values) per gauge, per process.
+  std::vector<double> mine;
+  for (const auto& c : columns) {
+    mine.push_back(double(c.size() / 4));
+    mine.insert(mine.end(), c.begin(), c.end());
+  }
+  const std::vector<double> all = comm->allGatherv(mine);
+  for (auto& c : columns) c.clear();
+  for (std::size_t pos = 0; pos < all.size();)
+    for (auto& c : columns) {
+      const auto k = std::size_t(all[pos++]);
+      c.insert(c.end(), all.begin() + long(pos), all.begin() + long(pos + 4 * k));
+      pos += 4 * k;
+    }
+}
+
+namespace {
+
+// The method of the header on a column of (ex, ey, z, V).
 template <int Dim>
-double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) const {
-  const WendlandC2<Dim> kernel(h_);
-  const double r2max = 4 * h_ * h_;
-  const auto& col = column_[g];  // (ex, ey, z, V) of the fluid within 2h of the gauge's line
+double fromColumn(const std::vector<double>& col, double dx, double h, double bedLevel, bool highest) {
+  const WendlandC2<Dim> kernel(h);
+  const double r2max = 4 * h * h;
   const std::size_t nc = col.size() / 4;
   double zTop = -std::numeric_limits<double>::infinity(), zLow = -zTop;
   for (std::size_t k = 0; k < nc; ++k) {
     zTop = std::max(zTop, col[4 * k + 2]);
     zLow = std::min(zLow, col[4 * k + 2]);
   }
-  if (nc == 0) return bedLevel_;
+  if (nc == 0) return bedLevel;
   const auto phi = [&](double zq) {
     double s = 0;
     for (std::size_t k = 0; k < nc; ++k) {
@@ -92,7 +111,6 @@ double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) const
     }
     return s;
   };
-  const double dx = ps.dx > 0 ? ps.dx : h_ / 1.5;
   const auto refine = [&](double lo, double hi) {  // phi(lo) >= 0.5 > phi(hi)
     for (int b = 0; b < bisections; ++b) {
       const double mid = 0.5 * (lo + hi);
@@ -100,19 +118,19 @@ double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) const
     }
     return 0.5 * (lo + hi);
   };
-  if (!highest_) {
+  if (!highest) {
     // Up from the lowest fluid: the first downward crossing after phi has reached 0.5.
     const double step = dx / 4;
     bool wet = false;
-    for (double z = zLow; z <= zTop + 2 * h_; z += step) {
+    for (double z = zLow; z <= zTop + 2 * h; z += step) {
       const bool in = phi(z) >= 0.5;
       if (in) wet = true;
       if (wet && !in) return refine(z - step, z);
     }
-    return bedLevel_;  // no water column reaches phi = 0.5
+    return bedLevel;  // no water column reaches phi = 0.5
   }
-  const double step = dx / 4, zStart = zTop + 2 * h_;  // phi(zStart) = 0
-  const long nSteps = long(std::ceil((zStart - (zLow - 2 * h_)) / step));
+  const double step = dx / 4, zStart = zTop + 2 * h;  // phi(zStart) = 0
+  const long nSteps = long(std::ceil((zStart - (zLow - 2 * h)) / step));
   for (long k = 1; k <= nSteps; ++k) {
     double lo = zStart - double(k) * step;
     if (phi(lo) < 0.5) continue;
@@ -123,34 +141,33 @@ double SurfaceElevation::surfaceAt(const ParticleStore& ps, std::size_t g) const
     }
     return 0.5 * (lo + hi);
   }
-  return bedLevel_;  // dry: no fluid column reaches phi = 0.5
+  return bedLevel;  // dry: no fluid column reaches phi = 0.5
+}
+
+}  // namespace
+
+double surfaceFromColumn(const std::vector<double>& column, double dx, const SurfaceSettings& s) {
+  return s.dimension == 2 ? fromColumn<2>(column, dx, s.h, s.bedLevel, s.highest)
+                          : fromColumn<3>(column, dx, s.h, s.bedLevel, s.highest);
+}
+
+double surfaceLevel(const ParticleStore& ps, double x, double y, const SurfaceSettings& s,
+                    std::vector<double>& column) {
+  surfaceColumn(ps, x, y, s, column);
+  return surfaceFromColumn(column, ps.dx > 0 ? ps.dx : s.h / 1.5, s);
 }
 
 void SurfaceElevation::measure(const ParticleStore& ps) {
   const long n = long(gauges_.size());
   const bool threads = ps.size() * gauges_.size() >= parallelFrom;
-#pragma omp parallel for schedule(dynamic) if (threads)
-  for (long g = 0; g < n; ++g) gatherColumn(ps, std::size_t(g));
-  if (context().comm && context().comm->size() > 1) {
-    // Every process's columns, in process order: (count, values) per gauge, per process.
-    std::vector<double> mine;
-    for (const auto& c : column_) {
-      mine.push_back(double(c.size() / 4));
-      mine.insert(mine.end(), c.begin(), c.end());
-    }
-    const std::vector<double> all = gatherAll(mine);
-    for (auto& c : column_) c.clear();
-    for (std::size_t pos = 0; pos < all.size();)
-      for (auto& c : column_) {
-        const auto k = std::size_t(all[pos++]);
-        c.insert(c.end(), all.begin() + long(pos), all.begin() + long(pos + 4 * k));
-        pos += 4 * k;
-      }
-  }
+  const SurfaceSettings s{h_, bedLevel_, highest_, dimension_};
 #pragma omp parallel for schedule(dynamic) if (threads)
   for (long g = 0; g < n; ++g)
-    level_[std::size_t(g)] =
-        dimension_ == 2 ? surfaceAt<2>(ps, std::size_t(g)) : surfaceAt<3>(ps, std::size_t(g));
+    surfaceColumn(ps, gauges_[std::size_t(g)].x(), gauges_[std::size_t(g)].y(), s, column_[std::size_t(g)]);
+  gatherColumns(column_, context().comm);
+  const double dx = ps.dx > 0 ? ps.dx : h_ / 1.5;
+#pragma omp parallel for schedule(dynamic) if (threads)
+  for (long g = 0; g < n; ++g) level_[std::size_t(g)] = surfaceFromColumn(column_[std::size_t(g)], dx, s);
 }
 
 void SurfaceElevation::sample(const ParticleStore& ps, double time) {

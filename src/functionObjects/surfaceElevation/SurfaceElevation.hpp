@@ -29,6 +29,29 @@
 
 namespace sph {
 
+// The surface finder above as free functions (also used by the reflection function object).
+struct SurfaceSettings {
+  double h = 0;          // smoothing length of the run
+  double bedLevel = 0;   // what a dry gauge reads
+  bool highest = false;  // surface highest (else bedConnected)
+  int dimension = 3;     // 2: x-z plane, y ignored
+};
+// The fluid within 2h of the vertical through (x, y) among this process's owned particles, as
+// (x - xg, y - yg, z, V) quadruples (replacing `column`).
+void surfaceColumn(const ParticleStore& ps, double x, double y, const SurfaceSettings& s,
+                   std::vector<double>& column);
+// Every process's part of each column, appended in process order (collective; nothing to do
+// in a serial run, comm == nullptr).
+void gatherColumns(std::vector<std::vector<double>>& columns, const Communicator* comm);
+// The absolute z of the free surface from a whole column (dx: particle spacing), bedLevel
+// where dry.
+double surfaceFromColumn(const std::vector<double>& column, double dx, const SurfaceSettings& s);
+// Both, on one process's particles: surfaceFromColumn(surfaceColumn(...)).
+double surfaceLevel(const ParticleStore& ps, double x, double y, const SurfaceSettings& settings,
+                    std::vector<double>& column);
+// The `gauges` list: ((x y) (x y) ...) or N((x y) ...), as (x y 0); errors at the key's line.
+std::vector<Vec3> readGauges(const Dictionary& dict, const std::string& key);
+
 class SurfaceElevation : public FunctionObject {
  public:
   SurfaceElevation(const std::string& name, const Dictionary& dict, const FunctionObjectContext& ctx);
@@ -44,10 +67,6 @@ class SurfaceElevation : public FunctionObject {
   void sample(const ParticleStore& ps, double time) override;
 
  private:
-  void gatherColumn(const ParticleStore& ps, std::size_t g);
-  template <int Dim>
-  double surfaceAt(const ParticleStore& ps, std::size_t g) const;
-
   std::vector<Vec3> gauges_;
   std::optional<double> stillWaterLevel_;
   double bedLevel_ = 0, h_ = 0;
