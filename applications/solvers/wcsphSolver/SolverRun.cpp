@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "StopSignal.hpp"
+#include "boundary/Periodicity.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
 #include "core/PhysicalProperties.hpp"
@@ -22,7 +23,7 @@
 #include "io/ParticleFile.hpp"
 #include "io/RunState.hpp"
 #include "io/TimeFolderWriter.hpp"
-#include "parallel/MpiGhostExchange.hpp"
+#include "parallel/HaloExchange.hpp"
 #include "sph/ReadSchemeSettings.hpp"
 #include "sph/Scheme.hpp"
 
@@ -88,7 +89,7 @@ void printScheme(const SchemeSettings& s, std::size_t n, std::size_t nFluid, con
 }
 
 void printReport(const SchemeTimings& t, double wall, double output, double functions, std::size_t n,
-                 std::size_t removed, const Communicator& comm, const MpiGhostExchange* halo) {
+                 std::size_t removed, const Communicator& comm, const HaloExchange* halo) {
   std::cout << "\nEnd of run: " << t.steps << " steps in " << formatDuration(wall) << " ("
             << std::setprecision(4) << wall << " s wall), " << n << " particles";
   if (removed) std::cout << ", " << removed << " fluid particles removed outside the domain";
@@ -172,23 +173,29 @@ int runSolver(const ArgList& args, const Communicator& comm) {
     s.domainMax[std::size_t(d)] = state.domainMax[d];
   }
   if (s.dimension == 2) s.domainMin[1] = -1, s.domainMax[1] = 1;
+  const Periodicity periodic = readPeriodicity(sphDict, s.dimension, state.domainMin, state.domainMax);
+  for (int d = 0; d < 3; ++d)
+    if (periodic.on[std::size_t(d)])  // particles wrap around: never outside in this direction
+      s.domainMin[std::size_t(d)] = -unboundedCoordinate, s.domainMax[std::size_t(d)] = unboundedCoordinate;
   ps.h = s.h();
   const auto scheme = Scheme::create(s);
-  std::unique_ptr<MpiGhostExchange> halo;
-  if (comm.parallel()) {
+  std::unique_ptr<HaloExchange> halo;
+  if (comm.parallel() || periodic.any()) {
     if (s.integrator != IntegratorType::symplectic)
       throw FatalError("timeIntegration " + std::string(toName(s.integrator)) +
                        " is not available with -parallel (its previous-step history does not migrate); "
                        "use symplectic in constant/sphProperties");
     DecompositionSettings ds;
     std::unique_ptr<DecompositionMethod> method;
-    if (fs::exists(cd.system("decomposeParDict"))) {
+    if (comm.parallel() && fs::exists(cd.system("decomposeParDict"))) {
       const Dictionary dd = Dictionary::read(cd.system("decomposeParDict"));
       ds = DecompositionSettings::read(dd);
       method = DecompositionMethod::create(dd);
     }
-    halo = std::make_unique<MpiGhostExchange>(comm, Subdomains::read(data.timePath(start.name)), ds,
-                                              std::move(method));
+    Subdomains whole{"none", s.dimension, {Box{}}};  // a serial run: one box, all space
+    halo = std::make_unique<HaloExchange>(
+        comm, comm.parallel() ? Subdomains::read(data.timePath(start.name)) : whole, ds, std::move(method),
+        periodic);
     scheme->setHalo(halo.get());
   }
   printScheme(s, comm.sum(ps.size()), comm.sum(ps.count(ParticleType::fluid)), comm);
@@ -219,7 +226,7 @@ int runSolver(const ArgList& args, const Communicator& comm) {
     ps.timeIndex = index;
     ps.dropGhosts();  // owned particles only; the next step builds the halo anew
     TextFiles extra{{runStateFile, runStateText(state, name)}};
-    if (halo) extra.push_back({decompositionFile, halo->subdomains().text()});
+    if (halo && comm.parallel()) extra.push_back({decompositionFile, halo->subdomains().text()});
     writeTimeFolder(data.timePath(name), ps, extra);
     written.push_back(name);
     for (const std::string& old : tc.toPurge(written)) {

@@ -1,7 +1,8 @@
-#include "parallel/MpiGhostExchange.hpp"
+#include "parallel/HaloExchange.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 
 #include "core/Error.hpp"
@@ -18,26 +19,31 @@ struct Stopwatch {
 };
 }  // namespace
 
-MpiGhostExchange::MpiGhostExchange(const Communicator& comm, Subdomains boxes, const DecompositionSettings& s,
-                                   std::unique_ptr<DecompositionMethod> method)
-    : comm_(comm), sub_(std::move(boxes)), settings_(s), method_(std::move(method)) {
+HaloExchange::HaloExchange(const Communicator& comm, Subdomains boxes, const DecompositionSettings& s,
+                           std::unique_ptr<DecompositionMethod> method, const Periodicity& periodic)
+    : comm_(comm),
+      sub_(std::move(boxes)),
+      settings_(s),
+      method_(std::move(method)),
+      periodic_(periodic),
+      shifts_(periodic.shifts()) {
   if (sub_.size() != comm_.size())
     throw FatalError("The case is decomposed into " + std::to_string(sub_.size()) +
                      " subdomains but runs on " + std::to_string(comm_.size()) +
                      " processes: run decomposeCase again or mpirun -np " + std::to_string(sub_.size()));
 }
 
-void MpiGhostExchange::maxAll(double* v, int n) {
+void HaloExchange::maxAll(double* v, int n) {
   Stopwatch w{seconds_};
   comm_.maxAll(v, n);
 }
 
-std::uint64_t MpiGhostExchange::sumAll(std::uint64_t v) {
+std::uint64_t HaloExchange::sumAll(std::uint64_t v) {
   Stopwatch w{seconds_};
   return comm_.sum(v);
 }
 
-void MpiGhostExchange::maybeRebalance(ParticleStore& ps) {
+void HaloExchange::maybeRebalance(ParticleStore& ps) {
   if (settings_.rebalanceThreshold <= 0 || !method_ || comm_.size() == 1) return;
   const auto counts = comm_.allGather(ps.owned());
   double total = 0, largest = 0;
@@ -53,7 +59,7 @@ void MpiGhostExchange::maybeRebalance(ParticleStore& ps) {
               << " cuts moved" << std::endl;
 }
 
-void MpiGhostExchange::migrate(ParticleStore& ps) {
+void HaloExchange::migrate(ParticleStore& ps) {
   const std::size_t P = std::size_t(comm_.size()), n = ps.size();
   const int me = comm_.rank();
   std::vector<std::vector<std::uint32_t>> leave(P);
@@ -78,30 +84,72 @@ void MpiGhostExchange::migrate(ParticleStore& ps) {
     if (!recv[r].empty()) unpackRecords(ps, recv[r]);
 }
 
-void MpiGhostExchange::rebuild(ParticleStore& ps, double width) {
+Box HaloExchange::clipped(int r) const {
+  Box b = sub_.boxes[std::size_t(r)];
+  for (int d = 0; d < 3; ++d)
+    if (periodic_.on[std::size_t(d)]) {
+      b.lower[d] = std::max(b.lower[d], periodic_.lower[d]);
+      b.upper[d] = std::min(b.upper[d], periodic_.upper[d]);
+    }
+  return b;
+}
+
+void HaloExchange::shiftPositions(std::size_t r, char* data, std::size_t rb) const {
+  const auto& sh = sendShift_[r];
+  const std::size_t n = sh.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (sh[k] == 0) continue;
+    const Vec3& s = shifts_[sh[k]];
+    for (int d = 0; d < 3; ++d) {
+      char* at = rb ? data + k * rb + std::size_t(d) * sizeof(double)
+                    : data + (std::size_t(d) * n + k) * sizeof(double);
+      double v;
+      std::memcpy(&v, at, sizeof v);
+      v += s[d];
+      std::memcpy(at, &v, sizeof v);
+    }
+  }
+}
+
+void HaloExchange::rebuild(ParticleStore& ps, double width) {
   Stopwatch w{seconds_};
   ps.dropGhosts();
+  if (periodic_.any())
+    for (std::size_t i = 0; i < ps.size(); ++i) periodic_.wrap(ps.x[i], ps.y[i], ps.z[i]);
   maybeRebalance(ps);
   migrate(ps);
-  // Export lists: owned particles within `width` of another subdomain (box distance).
+  // Export lists: owned particles (or their periodic images) within `width` of a subdomain
+  // other than the particle itself (box distance).
   const std::size_t P = std::size_t(comm_.size()), n = ps.size();
   const int me = comm_.rank(), dim = sub_.dimension;
-  const Box& mine = sub_.boxes[std::size_t(me)];
+  std::vector<Box> boxes;
+  for (int r = 0; r < comm_.size(); ++r) boxes.push_back(clipped(r));
+  const Box& mine = boxes[std::size_t(me)];
   const double w2 = width * width;
   sendIdx_.assign(P, {});
+  sendShift_.assign(P, {});
   for (std::size_t i = 0; i < n; ++i) {
     const double x = ps.x[i], y = ps.y[i], z = ps.z[i];
-    // Deep inside its own box: no other box within reach.
+    // Deep inside its own box: no other box (or image) within reach.
     bool interior = x - mine.lower[0] >= width && mine.upper[0] - x >= width && z - mine.lower[2] >= width &&
                     mine.upper[2] - z >= width;
     if (dim == 3) interior = interior && y - mine.lower[1] >= width && mine.upper[1] - y >= width;
     if (interior) continue;
-    for (std::size_t r = 0; r < P; ++r)
-      if (int(r) != me && sub_.boxes[r].distance2(x, y, z, dim) < w2) sendIdx_[r].push_back(std::uint32_t(i));
+    for (std::size_t s = 0; s < shifts_.size(); ++s) {
+      const Vec3& sh = shifts_[s];
+      for (std::size_t r = 0; r < P; ++r)
+        if ((s != 0 || int(r) != me) && boxes[r].distance2(x + sh[0], y + sh[1], z + sh[2], dim) < w2) {
+          sendIdx_[r].push_back(std::uint32_t(i));
+          sendShift_[r].push_back(std::uint8_t(s));
+        }
+    }
   }
   std::vector<std::vector<char>> send(P);
   for (std::size_t r = 0; r < P; ++r) {
-    if (!sendIdx_[r].empty()) packRecords(ps, sendIdx_[r], send[r]);
+    if (!sendIdx_[r].empty()) {
+      packRecords(ps, sendIdx_[r], send[r]);
+      shiftPositions(r, send[r].data(), recordBytes(ps));
+    }
     bytesSent_ += send[r].size();
   }
   const auto recv = comm_.exchange(send);
@@ -115,7 +163,7 @@ void MpiGhostExchange::rebuild(ParticleStore& ps, double width) {
   ghosts_ = ps.ghosts;
 }
 
-void MpiGhostExchange::reorder(const std::vector<std::uint32_t>& order) {
+void HaloExchange::reorder(const std::vector<std::uint32_t>& order) {
   inverse_.resize(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) inverse_[order[i]] = std::uint32_t(i);
   for (auto* lists : {&sendIdx_, &recvIdx_})
@@ -124,17 +172,17 @@ void MpiGhostExchange::reorder(const std::vector<std::uint32_t>& order) {
 }
 
 template <class Pack, class Unpack>
-void MpiGhostExchange::update(const ParticleStore& ps, Pack&& pack, Unpack&& unpack,
-                              std::size_t bytesPerParticle) {
+void HaloExchange::update(const ParticleStore& ps, Pack&& pack, Unpack&& unpack,
+                          std::size_t bytesPerParticle) {
   Stopwatch w{seconds_};
   if (ps.ghosts != ghosts_)
-    throw FatalError("MpiGhostExchange: the store's ghosts (" + std::to_string(ps.ghosts) +
+    throw FatalError("HaloExchange: the store's ghosts (" + std::to_string(ps.ghosts) +
                      ") are not those of the halo plan (" + std::to_string(ghosts_) + "): rebuild first");
   const std::size_t P = std::size_t(comm_.size());
   std::vector<std::vector<char>> send(P);
   std::vector<std::uint64_t> expected(P, 0);
   for (std::size_t r = 0; r < P; ++r) {
-    if (!sendIdx_[r].empty()) pack(sendIdx_[r], send[r]);
+    if (!sendIdx_[r].empty()) pack(r, sendIdx_[r], send[r]);
     bytesSent_ += send[r].size();
     expected[r] = recvIdx_[r].size() * bytesPerParticle;
   }
@@ -143,12 +191,12 @@ void MpiGhostExchange::update(const ParticleStore& ps, Pack&& pack, Unpack&& unp
     if (!recvIdx_[r].empty()) unpack(recvIdx_[r], recv[r].data());
 }
 
-void MpiGhostExchange::updateKinematics(ParticleStore& ps) {
-  if (comm_.size() == 1) return;
+void HaloExchange::updateKinematics(ParticleStore& ps) {
   update(
       ps,
-      [&](const auto& idx, auto& out) {
+      [&](std::size_t r, const auto& idx, auto& out) {
         packFields(idx, out, ps.x, ps.y, ps.z, ps.vx, ps.vy, ps.vz, ps.rho);
+        if (shifts_.size() > 1) shiftPositions(r, out.data(), 0);  // periodic images
       },
       [&](const auto& idx, const char* in) {
         unpackFields(idx, in, ps.x, ps.y, ps.z, ps.vx, ps.vy, ps.vz, ps.rho);
@@ -156,10 +204,30 @@ void MpiGhostExchange::updateKinematics(ParticleStore& ps) {
       3 * sizeof(double) + 4 * sizeof(real));
 }
 
-void MpiGhostExchange::updatePressure(ParticleStore& ps) {
-  if (comm_.size() == 1) return;
+void HaloExchange::updateFields(ParticleStore& ps, const std::vector<std::vector<real>*>& fields) {
+  if (fields.empty()) return;
+  const std::size_t nf = fields.size();
+  for (const auto* f : fields)
+    if (f->size() != ps.size()) throw FatalError("HaloExchange::updateFields: a field of another length");
   update(
-      ps, [&](const auto& idx, auto& out) { packFields(idx, out, ps.p, ps.rho); },
+      ps,
+      [&](std::size_t, const auto& idx, auto& out) {
+        out.resize(idx.size() * nf * sizeof(real));
+        real* d = reinterpret_cast<real*>(out.data());
+        for (std::size_t f = 0; f < nf; ++f)
+          for (std::size_t k = 0; k < idx.size(); ++k) d[f * idx.size() + k] = (*fields[f])[idx[k]];
+      },
+      [&](const auto& idx, const char* in) {
+        for (std::size_t f = 0; f < nf; ++f)
+          for (std::size_t k = 0; k < idx.size(); ++k)
+            std::memcpy(&(*fields[f])[idx[k]], in + (f * idx.size() + k) * sizeof(real), sizeof(real));
+      },
+      nf * sizeof(real));
+}
+
+void HaloExchange::updatePressure(ParticleStore& ps) {
+  update(
+      ps, [&](std::size_t, const auto& idx, auto& out) { packFields(idx, out, ps.p, ps.rho); },
       [&](const auto& idx, const char* in) { unpackFields(idx, in, ps.p, ps.rho); }, 2 * sizeof(real));
 }
 
