@@ -6,6 +6,7 @@
 //
 // Output goes to postProcessing/NAME/<startTime>/FILE.dat (outputDir()), so a restarted run
 // opens a new folder instead of overwriting.
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -27,7 +28,16 @@ struct FunctionObjectContext {
   // The run's processes (MPI): each samples its owned particles (ghosts as neighbours), the
   // results are reduced over all, and process 0 writes. nullptr: serial.
   const Communicator* comm = nullptr;
+  // Period lengths of periodic directions (0: not periodic): distances to sample points are
+  // taken to the nearest periodic image.
+  Vec3 period{0, 0, 0};
 };
+
+// The offset a - b taken to the nearest periodic image when L > 0.
+inline double periodicOffset(double a, double b, double L) {
+  const double d = a - b;
+  return L > 0 ? d - L * std::round(d / L) : d;
+}
 
 class FunctionObject {
  public:

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <set>
 
+#include "boundary/Periodicity.hpp"
 #include "geometry/Hydrostatics.hpp"
 #include "geometry/PointSet.hpp"
 #include "geometry/Shape.hpp"
@@ -151,6 +153,31 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
   };
   r.droppedNearWalls = set.removeCloseTo(
       isFluid, [&](const PointSet::Item& it) { return !isFluid(it); }, minWall * dx);
+
+  // Periodic directions (sphProperties' `periodic`, boundary/Periodicity.hpp): positions wrapped
+  // into the domain box, the period; a particle that then falls on another (a wall layer laid
+  // on both faces) is dropped.
+  if (sphProperties.found("periodic")) {
+    if (!setup.isDict("domain"))
+      setup.error("geometry",
+                  "periodic boundaries (constant/sphProperties) need setupDict's "
+                  "domain { min; max; }: it is the period");
+    const Dictionary& dom = setup.subDict("domain");
+    const Periodicity per =
+        readPeriodicity(sphProperties, ctx.dimension, dom.getVector("min"), dom.getVector("max"));
+    std::set<std::array<long long, 3>> seen;
+    for (auto& it : set.items) {
+      if (!it.alive) continue;
+      per.wrap(it.p.x(), it.p.y(), it.p.z());
+      const std::array<long long, 3> key{std::llround(it.p.x() / (1e-3 * dx)),
+                                         std::llround(it.p.y() / (1e-3 * dx)),
+                                         std::llround(it.p.z() / (1e-3 * dx))};
+      if (!seen.insert(key).second) {
+        it.alive = false;
+        ++r.droppedPeriodic;
+      }
+    }
+  }
 
   // Hydrostatic density from the local fluid column (formulas.md (e)), or from the entry's
   // level where it gives one.

@@ -201,9 +201,10 @@ int runSolver(const ArgList& args, const Communicator& comm) {
   printScheme(s, comm.sum(ps.size()), comm.sum(ps.count(ParticleType::fluid)), comm);
   scheme->initialise(ps);
 
-  FunctionObjectContext ctx{cd.root(),   start.name, s.rho0,
-                            s.c0,        s.gamma,    s.h(),
-                            s.dimension, s.nu0,      comm.parallel() ? &comm : nullptr};
+  FunctionObjectContext ctx{cd.root(), start.name, s.rho0, s.c0, s.gamma, s.h(), s.dimension, s.nu0};
+  ctx.comm = comm.parallel() ? &comm : nullptr;
+  for (int d = 0; d < 3; ++d)
+    if (periodic.on[std::size_t(d)]) ctx.period[d] = periodic.upper[d] - periodic.lower[d];
   std::vector<std::unique_ptr<FunctionObject>> functions;
   if (!args.found("noFunctionObjects")) functions = FunctionObject::readAll(control, ctx);
   control.warnUnused(std::cerr);

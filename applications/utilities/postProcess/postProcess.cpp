@@ -5,12 +5,14 @@
 //   postProcess -func NAME [-func ...] [-time RANGES | -latestTime]
 #include <iostream>
 
+#include "boundary/Periodicity.hpp"
 #include "core/ArgList.hpp"
 #include "core/Dictionary.hpp"
 #include "core/PhysicalProperties.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "io/CaseDirectory.hpp"
 #include "io/ParticleFile.hpp"
+#include "io/RunState.hpp"
 #include "io/TimeSelection.hpp"
 
 using namespace sph;
@@ -41,6 +43,14 @@ int postProcess(const ArgList& args) {
 
   ParticleStore ps = readParticleFile(cd.timePath(times.front().name) / "particles.h5");  // h, dimension
   FunctionObjectContext ctx{cd.root(), times.front().name, phys.rho0, 0, 7, ps.h, ps.dimension, phys.nu};
+  // Periodic directions of the run: sample distances to the nearest image.
+  if (const auto state = readRunState(cd.timePath(times.front().name));
+      state && std::filesystem::exists(cd.constant("sphProperties"))) {
+    const Periodicity per = readPeriodicity(Dictionary::read(cd.constant("sphProperties")), ps.dimension,
+                                            state->domainMin, state->domainMax);
+    for (int d = 0; d < 3; ++d)
+      if (per.on[std::size_t(d)]) ctx.period[d] = per.upper[d] - per.lower[d];
+  }
   auto functions = FunctionObject::readAll(all, ctx);
   for (const auto& t : times) {
     if (&t != &times.front()) ps = readParticleFile(cd.timePath(t.name) / "particles.h5");

@@ -62,7 +62,10 @@ void Probes::accumulate(const ParticleStore& ps) {
   const real *m = ps.mass.data(), *rho = ps.rho.data(), *p = ps.p.data();
   const real *vx = ps.vx.data(), *vy = ps.vy.data(), *vz = ps.vz.data();
   const std::uint8_t* type = ps.type.data();
-  const Vec3 lo = boxMin_, hi = boxMax_;
+  Vec3 lo = boxMin_, hi = boxMax_;
+  const Vec3 period = context().period;
+  for (int d = 0; d < 3; ++d)
+    if (period[d] > 0) lo[d] = -1e300, hi[d] = 1e300;  // images: no box test across a periodic face
   const Vec3* loc = locations_.data();
   std::fill(acc_.begin(), acc_.end(), 0.0);
   // Threads only for large stores: below, one pass costs less than waking them (~1 ns/particle).
@@ -75,7 +78,9 @@ void Probes::accumulate(const ParticleStore& ps) {
       const double xi = x[i], yi = Dim == 2 ? 0.0 : y[i], zi = z[i];
       if (xi < lo.x() || xi > hi.x() || zi < lo.z() || zi > hi.z() || yi < lo.y() || yi > hi.y()) continue;
       for (std::size_t k = 0; k < np; ++k) {
-        const double ex = xi - loc[k].x(), ey = Dim == 2 ? 0.0 : yi - loc[k].y(), ez = zi - loc[k].z();
+        const double ex = periodicOffset(xi, loc[k].x(), period.x());
+        const double ey = Dim == 2 ? 0.0 : periodicOffset(yi, loc[k].y(), period.y());
+        const double ez = zi - loc[k].z();
         const double r2 = ex * ex + ey * ey + ez * ez;
         if (r2 >= r2max) continue;
         const double w = double(m[i]) / double(rho[i]) * kernel.W(std::sqrt(r2));

@@ -48,6 +48,8 @@ Reflection::Reflection(const std::string& name, const Dictionary& dict, const Fu
   if (gauges_.size() < 2) dict.error("gauges", "expected at least two gauges along the flume");
   surface_.h = ctx.h;
   surface_.dimension = ctx.dimension;
+  surface_.periodX = ctx.period.x();
+  surface_.periodY = ctx.period.y();
   surface_.bedLevel = dict.getScalarOr("bedLevel", 0.0);
   surface_.highest = dict.getChoiceOr("surface", {"bedConnected", "highest"}, "bedConnected") == "highest";
   if (dict.found("stillWaterLevel")) stillWaterLevel_ = dict.getScalar("stillWaterLevel");

@@ -64,7 +64,8 @@ void surfaceColumn(const ParticleStore& ps, double xg, double yg, const SurfaceS
   col.clear();
   for (std::size_t i = 0; i < ps.owned(); ++i) {
     if (ps.type[i] != 0) continue;
-    const double ex = ps.x[i] - xg, ey = s.dimension == 2 ? 0.0 : ps.y[i] - yg;
+    const double ex = periodicOffset(ps.x[i], xg, s.periodX);
+    const double ey = s.dimension == 2 ? 0.0 : periodicOffset(ps.y[i], yg, s.periodY);
     if (ex * ex + ey * ey >= r2max) continue;
     col.insert(col.end(), {ex, ey, ps.z[i], double(ps.mass[i]) / double(ps.rho[i])});
   }
@@ -160,7 +161,7 @@ double surfaceLevel(const ParticleStore& ps, double x, double y, const SurfaceSe
 void SurfaceElevation::measure(const ParticleStore& ps) {
   const long n = long(gauges_.size());
   const bool threads = ps.size() * gauges_.size() >= parallelFrom;
-  const SurfaceSettings s{h_, bedLevel_, highest_, dimension_};
+  const SurfaceSettings s{h_, bedLevel_, highest_, dimension_, context().period.x(), context().period.y()};
 #pragma omp parallel for schedule(dynamic) if (threads)
   for (long g = 0; g < n; ++g)
     surfaceColumn(ps, gauges_[std::size_t(g)].x(), gauges_[std::size_t(g)].y(), s, column_[std::size_t(g)]);

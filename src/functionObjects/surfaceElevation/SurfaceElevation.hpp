@@ -31,10 +31,11 @@ namespace sph {
 
 // The surface finder above as free functions (also used by the reflection function object).
 struct SurfaceSettings {
-  double h = 0;          // smoothing length of the run
-  double bedLevel = 0;   // what a dry gauge reads
-  bool highest = false;  // surface highest (else bedConnected)
-  int dimension = 3;     // 2: x-z plane, y ignored
+  double h = 0;                     // smoothing length of the run
+  double bedLevel = 0;              // what a dry gauge reads
+  bool highest = false;             // surface highest (else bedConnected)
+  int dimension = 3;                // 2: x-z plane, y ignored
+  double periodX = 0, periodY = 0;  // periodic directions: the period (0: not periodic)
 };
 // The fluid within 2h of the vertical through (x, y) among this process's owned particles, as
 // (x - xg, y - yg, z, V) quadruples (replacing `column`).
