@@ -130,6 +130,7 @@ ForceStats Scheme::evaluateForces(ParticleStore& ps) {
   const double commBefore = halo_ ? halo_->seconds() : 0;
   const auto t0 = Clock::now();
   const ForceStats st = forces_->compute(ps, cells_, rates_, halo_);
+  for (ForceTerm* term : terms_) term->add(ps, cells_, rates_);
   const double comm = halo_ ? halo_->seconds() - commBefore : 0;
   timings_.forces += seconds(t0, Clock::now()) - comm;
   timings_.communication += comm;

@@ -30,6 +30,7 @@
 #include "particles/ParticleStore.hpp"
 #include "sph/CellList.hpp"
 #include "sph/ForceModel.hpp"
+#include "sph/ForceTerm.hpp"
 #include "sph/GhostExchange.hpp"
 #include "sph/ParticleBlowUp.hpp"
 #include "sph/SchemeSettings.hpp"
@@ -79,6 +80,8 @@ class Scheme {
   void invalidateNeighbours() { needSort_ = true; }
   // Decomposed run: the halo that connects this process to the others (not owned).
   void setHalo(GhostExchange* halo) { halo_ = halo; }
+  // A further momentum term after each evaluation's pair loops (sponge layer; not owned).
+  void addForceTerm(ForceTerm* term) { terms_.push_back(term); }
   // Decomposed run: ghosts take their owners' current state (for function objects after a
   // step). Collective: every process calls it.
   void updateGhosts(ParticleStore& ps);
@@ -103,6 +106,7 @@ class Scheme {
   std::unique_ptr<ForceModel> forces_;
   std::unique_ptr<Integrator> integrator_;
   GhostExchange* halo_ = nullptr;
+  std::vector<ForceTerm*> terms_;
   CellList cells_;
   Rates rates_;
   bool initialised_ = false, needSort_ = true;

@@ -26,6 +26,8 @@
 #include "parallel/HaloExchange.hpp"
 #include "sph/ReadSchemeSettings.hpp"
 #include "sph/Scheme.hpp"
+#include "waves/WaveMaker.hpp"
+#include "waves/sponge/SpongeLayer.hpp"
 
 namespace sph {
 
@@ -198,6 +200,31 @@ int runSolver(const ArgList& args, const Communicator& comm) {
         periodic);
     scheme->setHalo(halo.get());
   }
+  // Wave makers and absorbing zones of constant/waveProperties (DESIGN §5), if any.
+  std::vector<std::unique_ptr<WaveMaker>> waveMakers;
+  std::vector<std::unique_ptr<SpongeLayer>> sponges;
+  std::optional<Dictionary> waveDict;
+  if (fs::exists(cd.constant("waveProperties"))) {
+    waveDict = Dictionary::read(cd.constant("waveProperties"));
+    WaveMakerContext wctx{phys.g.norm(), s.rho0, s.h(), s.dx, s.dimension, comm.parallel() ? &comm : nullptr};
+    for (int d = 0; d < 3; ++d)
+      if (periodic.on[std::size_t(d)]) wctx.period[d] = periodic.upper[d] - periodic.lower[d];
+    waveMakers = WaveMaker::readAll(*waveDict, wctx);
+    WaveMaker::readStateFile(waveMakers, data.timePath(start.name).string());
+    if (waveDict->found("absorbingZones")) {
+      const Dictionary& zones = waveDict->subDict("absorbingZones");
+      for (const std::string& key : zones.keys()) {
+        const Dictionary& z = zones.subDict(key);
+        z.getChoice("type", {"sponge"});  // the one kind so far (an unknown word lists it)
+        sponges.push_back(std::make_unique<SpongeLayer>(z, s.h(), s.c0, s.dimension));
+        scheme->addForceTerm(sponges.back().get());
+      }
+    }
+    for (const auto& w : waveMakers) std::cout << "Wave maker " << w->name() << "\n";
+    for (const auto& z : sponges)
+      std::cout << "Sponge layer from x = " << z->x0() << " m over " << z->length() << " m (alpha "
+                << z->alpha() << ")\n";
+  }
   printScheme(s, comm.sum(ps.size()), comm.sum(ps.count(ParticleType::fluid)), comm);
   scheme->initialise(ps);
 
@@ -209,6 +236,7 @@ int runSolver(const ArgList& args, const Communicator& comm) {
   if (!args.found("noFunctionObjects")) functions = FunctionObject::readAll(control, ctx);
   control.warnUnused(std::cerr);
   physDict.warnUnused(std::cerr);
+  if (waveDict) waveDict->warnUnused(std::cerr);
   sphDict.warnUnused(std::cerr);
 
   tc.setCurrentTime(t);
@@ -227,6 +255,7 @@ int runSolver(const ArgList& args, const Communicator& comm) {
     ps.timeIndex = index;
     ps.dropGhosts();  // owned particles only; the next step builds the halo anew
     TextFiles extra{{runStateFile, runStateText(state, name)}};
+    if (!waveMakers.empty()) extra.push_back({waveMakerStateFile, WaveMaker::stateFileText(waveMakers, t)});
     if (halo && comm.parallel()) extra.push_back({decompositionFile, halo->subdomains().text()});
     writeTimeFolder(data.timePath(name), ps, extra);
     written.push_back(name);
@@ -261,6 +290,7 @@ int runSolver(const ArgList& args, const Communicator& comm) {
       break;
     }
     const double dtStep = tc.clipDeltaT(t, dt);
+    for (auto& w : waveMakers) w->prescribe(ps, t, dtStep);  // paddle velocities over the step
     double next = 0;
     try {
       next = scheme->step(ps, t, dtStep);

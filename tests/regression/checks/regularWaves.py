@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+"""Regular waves in a flume (tutorials/regularWaves2D) against Stokes second order
+(formulas.md (a)): per gauge the mean zero-up-crossing wave height and mean level over the
+steady window, one phase fitted for all gauges in [xmin, xmax] and the RMS misfit, the
+decay of height along the flume per wavelength, the height in the sponge, K_R from the
+reflection function object, and the pressure and velocity amplitudes at the probes.
+
+Prints a table; exits 1 when a figure is beyond its tolerance (options)."""
+import argparse
+import glob
+import math
+import sys
+
+import numpy as np
+
+g = 9.81
+
+
+def wavenumber(T, d):
+    w = 2 * math.pi / T
+    k = w * w / g
+    k = k / math.tanh((k * d) ** 0.75) ** (2 / 3)
+    for _ in range(50):
+        f = g * k * math.tanh(k * d) - w * w
+        k -= f / (g * math.tanh(k * d) + g * k * d / math.cosh(k * d) ** 2)
+    return k
+
+
+def stokes2_eta(x, t, H, T, d, phase):
+    k, w = wavenumber(T, d), 2 * math.pi / T
+    L = 2 * math.pi / k
+    th = k * x - w * t + phase
+    a2 = math.pi * H * H / (8 * L) * math.cosh(k * d) * (2 + math.cosh(2 * k * d)) / math.sinh(k * d) ** 3
+    return H / 2 * np.cos(th) + a2 * np.cos(2 * th)
+
+
+def heights(t, eta):
+    """Zero-up-crossing wave heights."""
+    up = np.where((eta[:-1] < 0) & (eta[1:] >= 0))[0]
+    return np.array([eta[a:b + 1].max() - eta[a:b + 1].min() for a, b in zip(up[:-1], up[1:])])
+
+
+def latest(case, name, f):
+    files = sorted(glob.glob("%s/postProcessing/%s/*/%s" % (case, name, f)))
+    return files[-1] if files else None
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case")
+    ap.add_argument("--H", type=float, default=0.12)
+    ap.add_argument("--T", type=float, default=1.2)
+    ap.add_argument("--d", type=float, default=0.5)
+    ap.add_argument("--ramp", type=float, default=2.4)
+    ap.add_argument("--t1", type=float, default=None, help="end of the steady window (default: the record's)")
+    ap.add_argument("--xmin", type=float, default=2)
+    ap.add_argument("--xmax", type=float, default=8)
+    ap.add_argument("--height-tol", type=float, default=0.05)
+    ap.add_argument("--rms-tol", type=float, default=0.10)
+    ap.add_argument("--drift-tol", type=float, default=0.01)
+    ap.add_argument("--sponge-tol", type=float, default=0.10)
+    ap.add_argument("--kr-tol", type=float, default=0.05)
+    ap.add_argument("--probe-tol", type=float, default=0.10)
+    a = ap.parse_args()
+    k = wavenumber(a.T, a.d)
+    L, w = 2 * math.pi / k, 2 * math.pi / a.T
+    cg = 0.5 * w / k * (1 + 2 * k * a.d / math.sinh(2 * k * a.d))
+    f = latest(a.case, "surfaceElevation", "surfaceElevation.dat")
+    xs = []
+    for line in open(f):
+        if line.startswith("# Gauge"):
+            xs.append(float(line.split("(")[1].split()[0]))
+    data = np.loadtxt(f, comments="#")
+    t = data[:, 0]
+    t1 = a.t1 if a.t1 else t[-1]
+    print("L = %.4f m, c_g = %.4f m/s, window per gauge from ramp + x/c_g + T to %.2f s" % (L, cg, t1))
+    ok = True
+    rows, fit = [], []
+    for i, x in enumerate(xs):
+        t0 = a.ramp + x / cg + a.T
+        sel = (t >= t0) & (t <= t1)
+        if sel.sum() < 10:
+            print("gauge x = %g m: no steady window before %.2f s" % (x, t1))
+            continue
+        eta = data[sel, i + 1]
+        hs = heights(t[sel], eta)
+        Hm = hs.mean() if len(hs) else float("nan")
+        # Drift of the mean level from the gauge's still-water reading (its first row: the
+        # surface finder reads a still surface about dx/3 high).
+        rows.append((x, Hm, eta.mean() - data[0, i + 1], len(hs)))
+        if a.xmin <= x <= a.xmax:
+            fit.append((x, t[sel], eta))
+    # One phase for all gauges in [xmin, xmax]: least RMS misfit to Stokes 2nd order.
+    best = None
+    for ph in np.linspace(0, 2 * math.pi, 721):
+        e = np.concatenate([stokes2_eta(x, tt, a.H, a.T, a.d, ph) - ee for x, tt, ee in fit])
+        r = math.sqrt(np.mean(e * e))
+        if best is None or r < best[0]:
+            best = (r, ph)
+    rms, phase = best
+    print("%8s %10s %8s %10s %6s" % ("x [m]", "H [m]", "H/H0-1", "drift/H0", "waves"))
+    for x, Hm, mean, n in rows:
+        print("%8.2f %10.4f %+7.1f%% %+9.2f%% %6d" % (x, Hm, 100 * (Hm / a.H - 1), 100 * mean / a.H, n))
+        if a.xmin <= x <= a.xmax:
+            ok &= abs(Hm / a.H - 1) <= a.height_tol and abs(mean) <= a.drift_tol * a.H
+    inside = [(x, Hm) for x, Hm, _, _ in rows if a.xmin <= x <= a.xmax]
+    slope = np.polyfit([x for x, _ in inside], [h for _, h in inside], 1)[0]
+    decay = -100 * slope * L / a.H
+    print("RMS misfit to Stokes 2nd order over x = %g-%g m (one phase %.3f rad): %.4f m = %.1f %% of H"
+          % (a.xmin, a.xmax, phase, rms, 100 * rms / a.H))
+    print("height decay along the flume: %.2f %% of H per wavelength" % decay)
+    ok &= rms <= a.rms_tol * a.H
+    sponge = [Hm for x, Hm, _, _ in rows if x >= 11.4]
+    if sponge:
+        print("height in the sponge (x = 11.5 m): %.1f %% of H" % (100 * sponge[0] / a.H))
+        ok &= sponge[0] <= a.sponge_tol * a.H
+    rf = latest(a.case, "reflection", "reflection.dat")
+    if rf:
+        rr = np.loadtxt(rf, comments="#", ndmin=2)
+        if len(rr):
+            kr = rr[-1, 5::3]
+            print("reflection K_R at x = 4-4.6 m (window %.1f-%.1f s): %s" % (rr[-1, 1], rr[-1, 2],
+                  " ".join("%.3f" % v for v in kr)))
+            ok &= bool(np.all(kr <= a.kr_tol))
+    pf = latest(a.case, "probes", "p.dat")
+    if pf:
+        P = np.loadtxt(pf, comments="#")
+        zs = []
+        for line in open(pf):
+            if line.startswith("# Probe"):
+                zs.append(float(line.split("(")[1].split()[2].rstrip(")")))
+        t0 = a.ramp + 6 / cg + a.T
+        sel = (P[:, 0] >= t0) & (P[:, 0] <= t1)
+        if sel.sum() < 10:
+            print("probes: no steady window before %.2f s" % t1)
+            zs = []
+        Ud = []
+        for line in open(latest(a.case, "probes", "U.dat")):
+            if not line.startswith("#") and line.strip():
+                Ud.append([float(v) for v in line.replace("(", " ").replace(")", " ").split()])
+        Ud = np.array(Ud)
+        for j, z in enumerate(zs):
+            zeta = z - a.d  # from the still-water level
+            kz = k * (zeta + a.d)
+            p_amp = 1000 * g * a.H / 2 * math.cosh(kz) / math.cosh(k * a.d)  # first harmonic
+            u_amp = a.H / 2 * w * math.cosh(kz) / math.sinh(k * a.d)
+            pp = P[sel, j + 1]
+            uu = Ud[sel, 1 + 3 * j]
+            pm = 0.5 * (np.percentile(pp, 99) - np.percentile(pp, 1))
+            um = 0.5 * (np.percentile(uu, 99) - np.percentile(uu, 1))
+            print("probe z = %.2f m: pressure amplitude %.1f Pa (theory %.1f, %+.1f %%), u amplitude %.4f m/s "
+                  "(theory %.4f, %+.1f %%)" % (z, pm, p_amp, 100 * (pm / p_amp - 1), um, u_amp, 100 * (um / u_amp - 1)))
+            ok &= abs(pm / p_amp - 1) <= a.probe_tol and abs(um / u_amp - 1) <= a.probe_tol
+    print("regular waves:", "ok" if ok else "FAIL")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
