@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 
 #include "core/Error.hpp"
 #include "io/CaseDirectory.hpp"
@@ -178,6 +180,12 @@ std::size_t clearFolder(const fs::path& dir) {
 }
 
 }  // namespace
+
+std::string readFileText(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw FatalError("Cannot read " + file.string());
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 void writeFileAtomic(const fs::path& file, const std::string& content) {
   if (!file.has_filename()) throw FatalError("Cannot write '" + file.string() + "': not a file name");

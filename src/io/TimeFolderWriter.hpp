@@ -23,6 +23,8 @@ using TextFiles = std::vector<std::pair<std::string, std::string>>;  // relative
 // Writes <timeDir>/particles.h5, particles.xmf and the text files atomically.
 void writeTimeFolder(const std::filesystem::path& timeDir, const ParticleStore& ps,
                      const TextFiles& extra = {});
+// The whole content of a text file (FatalError if it cannot be read).
+std::string readFileText(const std::filesystem::path& file);
 // Writes one file atomically (temporary name then rename).
 void writeFileAtomic(const std::filesystem::path& file, const std::string& content);
 

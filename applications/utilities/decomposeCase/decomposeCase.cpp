@@ -23,11 +23,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readText(const fs::path& f) {
-  std::ifstream in(f);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 int run(const ArgList& args) {
   const CaseDirectory cd(args.caseDir());
   const Dictionary dict = Dictionary::read(cd.system("decomposeParDict"));
@@ -57,7 +52,7 @@ int run(const ArgList& args) {
       ParticleStore part = all;
       part.eraseFlagged(other);
       TextFiles extra{{decompositionFile, sub.text()}};
-      if (state) extra.push_back({runStateFile, readText(dir / runStateFile)});
+      if (state) extra.push_back({runStateFile, readFileText(dir / runStateFile)});
       const fs::path procDir = cd.root() / ("processor" + std::to_string(r));
       fs::create_directories(procDir);
       writeTimeFolder(procDir / t.name, part, extra);

@@ -21,11 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readText(const fs::path& f) {
-  std::ifstream in(f);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 int run(const ArgList& args) {
   const CaseDirectory cd(args.caseDir());
   const auto procs = cd.processorDirs();
@@ -62,7 +57,7 @@ int run(const ArgList& args) {
     all.permute(order);
     TextFiles extra;
     const fs::path state = procs[0] / t.name / runStateFile;
-    if (fs::exists(state)) extra.push_back({runStateFile, readText(state)});
+    if (fs::exists(state)) extra.push_back({runStateFile, readFileText(state)});
     writeTimeFolder(cd.timePath(t.name), all, extra);
     std::cout << "Reconstructed time " << t.name << ": " << all.size() << " particles from " << procs.size()
               << " processors" << std::endl;
