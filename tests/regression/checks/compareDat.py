@@ -2,8 +2,10 @@
 """Compares the function-object files (.dat) of two cases: postProcessing/*/<time>/*.dat.
 
 Each file must exist in both, with the same header lines and the same number of rows; values
-may differ by --tol relative to the largest |value| of their column (round-off of sums
-taken in another order). Exits 1 on the first difference beyond that.
+may differ by tol (third argument) relative to the largest |value| of the file's value
+columns (round-off of sums taken in another order; one scale per file, so that a velocity
+component that is zero up to round-off is judged against the speed). Exits 1 on the first
+difference beyond that.
 """
 import glob
 import os
@@ -37,8 +39,12 @@ def main():
         if ha != hb or va.shape != vb.shape:
             print("%s: headers or row counts differ (%s vs %s)" % (rel, va.shape, vb.shape))
             return 1
-        scale = np.maximum(np.abs(va).max(axis=0), 1e-30)
-        d = (np.abs(va - vb) / scale).max() if va.size else 0.0
+        if not va.size:
+            d = 0.0
+        else:
+            scale = np.concatenate([np.abs(va[:, :1]).max(axis=0), [max(np.abs(va[:, 1:]).max(), 1e-30)] * (va.shape[1] - 1)])
+            scale[0] = max(scale[0], 1e-30)
+            d = (np.abs(va - vb) / scale).max()
         print("%-50s %4d rows: max difference %.2e relative" % (rel, len(va), d))
         if d > tol:
             print("FAIL: beyond", tol)
