@@ -5,7 +5,9 @@
 // Paper defaults: Wendland C2 (Eq. 5), laminar viscosity (Eq. 12), modified DBC (Eq. 13-15).
 //   bin/pairLoop --benchmark_min_time=0.5
 // items_per_second: particles per second of evaluation; time_per_particle: wall time per
-// particle per evaluation (printed in ns).
+// particle per evaluation (printed in ns). pairLoopModels: the same with the paper's models
+// (model 0: none, 1: CSPM, 2: SPS, 3: CSPM + SPS; single precision, laminar viscosity), for the
+// cost ratios of docs/models.md.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -66,10 +68,7 @@ const ParticleStore& block(int dim) {
   return dim == 2 ? b2 : b3;
 }
 
-void pairLoop(benchmark::State& state) {
-  const int dim = int(state.range(0));
-  const bool dbl = state.range(1) != 0;
-  const int threads = int(state.range(2));
+void run(benchmark::State& state, int dim, bool dbl, int threads, int model) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   SchemeSettings s;
@@ -77,6 +76,8 @@ void pairLoop(benchmark::State& state) {
   s.dx = dx;
   s.c0 = dim == 2 ? 10 * std::sqrt(2 * g * 1.0) : 10 * std::sqrt(2 * g * 0.56);
   s.precision = dbl ? PairPrecision::double_ : PairPrecision::single;
+  if (model & 1) s.kernelCorrection = KernelCorrectionType::CSPM;
+  if (model & 2) s.turbulence = TurbulenceType::SPS;
   auto scheme = Scheme::create(s);
   ParticleStore ps = block(dim);
   scheme->evaluateForces(ps);  // sorts the store and builds the cells (not timed)
@@ -94,11 +95,24 @@ void pairLoop(benchmark::State& state) {
   omp_set_num_threads(saved);
 }
 
+void pairLoop(benchmark::State& state) {
+  run(state, int(state.range(0)), state.range(1) != 0, int(state.range(2)), 0);
+}
+void pairLoopModels(benchmark::State& state) {
+  run(state, int(state.range(0)), false, 1, int(state.range(1)));
+}
+
 }  // namespace
 
 BENCHMARK(pairLoop)
     ->ArgNames({"dim", "double", "threads"})
     ->ArgsProduct({{2, 3}, {0, 1}, {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK(pairLoopModels)
+    ->ArgNames({"dim", "model"})
+    ->ArgsProduct({{2, 3}, {0, 1, 2, 3}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

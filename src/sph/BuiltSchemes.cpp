@@ -15,8 +15,12 @@
 #include "sph/densityDiffusion/Fourtakas.hpp"
 #include "sph/densityDiffusion/MolteniColagrossi.hpp"
 #include "sph/densityDiffusion/NoDensityDiffusion.hpp"
+#include "sph/kernelCorrection/CSPM.hpp"
+#include "sph/kernelCorrection/NoKernelCorrection.hpp"
 #include "sph/kernels/CubicSpline.hpp"
 #include "sph/kernels/WendlandC2.hpp"
+#include "sph/turbulence/NoTurbulence.hpp"
+#include "sph/turbulence/SPS.hpp"
 #include "sph/viscosity/ArtificialViscosity.hpp"
 #include "sph/viscosity/LaminarViscosity.hpp"
 
@@ -26,11 +30,15 @@ namespace {
 
 using Factory = std::function<std::unique_ptr<ForceModel>(const PairParams&)>;
 
-template <int Dim, template <int, class> class K, template <class> class V, template <class> class D, class T>
+// Named as SchemeSettings::combinationName(): "2D WendlandC2 laminar none single [CSPM] [SPS]".
+template <int Dim, template <int, class> class K, template <class> class V, template <class> class D, class T,
+          class C = NoKernelCorrection, class S = NoTurbulence>
 std::pair<std::string, Factory> entry() {
   std::string name = std::to_string(Dim) + "D " + K<Dim, T>::name + ' ' + V<T>::name + ' ' + D<T>::name +
                      ' ' + (std::is_same_v<T, float> ? "single" : "double");
-  return {name, [](const PairParams& p) { return std::make_unique<Interactions<Dim, K, V, D, T>>(p); }};
+  if (C::active) name += std::string(" ") + C::name;
+  if (S::active) name += std::string(" ") + S::name;
+  return {name, [](const PairParams& p) { return std::make_unique<Interactions<Dim, K, V, D, T, C, S>>(p); }};
 }
 
 // Every kernel x viscosity x density diffusion, for one dimension and precision.
@@ -50,6 +58,22 @@ void addAll(std::vector<std::pair<std::string, Factory>>& v) {
   v.push_back(entry<Dim, CubicSpline, ArtificialViscosity, Fourtakas, T>());
 }
 
+// The paper's models (Eq. 3-4, 8-9), Wendland C2 only: CSPM and SPS each with both viscosities
+// and with or without Fourtakas diffusion; both together with the paper's laminar viscosity.
+template <int Dim, class T>
+void addModels(std::vector<std::pair<std::string, Factory>>& v) {
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, NoDensityDiffusion, T, CSPM>());
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Fourtakas, T, CSPM>());
+  v.push_back(entry<Dim, WendlandC2, ArtificialViscosity, NoDensityDiffusion, T, CSPM>());
+  v.push_back(entry<Dim, WendlandC2, ArtificialViscosity, Fourtakas, T, CSPM>());
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, NoDensityDiffusion, T, NoKernelCorrection, SPS>());
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Fourtakas, T, NoKernelCorrection, SPS>());
+  v.push_back(entry<Dim, WendlandC2, ArtificialViscosity, NoDensityDiffusion, T, NoKernelCorrection, SPS>());
+  v.push_back(entry<Dim, WendlandC2, ArtificialViscosity, Fourtakas, T, NoKernelCorrection, SPS>());
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, NoDensityDiffusion, T, CSPM, SPS>());
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Fourtakas, T, CSPM, SPS>());
+}
+
 const std::vector<std::pair<std::string, Factory>>& table() {
   static const auto t = [] {
     std::vector<std::pair<std::string, Factory>> v;
@@ -57,6 +81,10 @@ const std::vector<std::pair<std::string, Factory>>& table() {
     addAll<3, float>(v);
     addAll<2, double>(v);
     addAll<3, double>(v);
+    addModels<2, float>(v);
+    addModels<3, float>(v);
+    addModels<2, double>(v);
+    addModels<3, double>(v);
     return v;
   }();
   return t;

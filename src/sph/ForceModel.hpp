@@ -4,6 +4,7 @@
 // evaluation).
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/Types.hpp"
@@ -31,6 +32,8 @@ struct Rates {
 struct ForceStats {
   double maxAccel2 = 0;  // max over fluid of |a|^2
   double maxMu = 0;      // max over pairs in support of |u_ij . r_ij| / (r_ij^2 + eta^2)
+  double maxNuT = 0;     // SPS: max eddy viscosity nu_t over fluid (Eq. 9), for the viscous limit
+  std::uint64_t correctionFallbacks = 0;  // CSPM: fluid particles left uncorrected (ill-conditioned L)
 };
 
 // Constants of the pair terms, from SchemeSettings.
@@ -43,6 +46,10 @@ struct PairParams {
   bool modifiedDBC = true;
   bool wallDensityFromPressure = false;  // modified DBC: boundary density from Eq. 13's pressure
   double skin = 0;                       // absolute skin s of the cell list [m]: cells are 2h + s
+  // CSPM (Eq. 4): fallback to the plain gradient below this det L or above this condition.
+  double cspmMinDeterminant = 0.5, cspmMaxCondition = 25;
+  // SPS (Eq. 8-9): Smagorinsky constant, von Karman constant, Yoshizawa's C_I.
+  double smagorinskyCs = 0.1, vonKarman = 0.4, spsCI = 0.0066;
 };
 
 class ForceModel {

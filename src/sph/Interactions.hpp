@@ -1,6 +1,7 @@
 #pragma once
 // The per-pair loop, written once over policies (DESIGN §9 tier 2):
-//   Dim (2, 3) x Kernel x Viscosity x DensityDiffusion x T (float or double arithmetic).
+//   Dim (2, 3) x Kernel x Viscosity x DensityDiffusion x T (float or double arithmetic)
+//   x KernelCorrection (none, CSPM) x Turbulence (none, SPS).
 // Gather form: each particle i accumulates only its own rates, so there are no races and the
 // result does not depend on the number of threads (bitwise: every sum has a fixed order).
 //
@@ -12,13 +13,19 @@
 //
 // Passes per evaluation: (1) EOS pressure, volumes; (2) boundary particles: continuity from
 // fluid neighbours (Eq. 11) and, for the modified DBC, Shepard pressure (Eq. 13-15);
-// (3) fluid particles: continuity (Eq. 11), momentum (Eq. 12), density diffusion.
+// (2b) only with CSPM or SPS, fluid particles: the correction matrix L_i (Eq. 4) and the
+// velocity gradient, eddy viscosity and SPS stress (Eq. 8-9), then the ghosts' stresses from
+// their owners; (3) fluid particles: continuity (Eq. 11), momentum (Eq. 12, with the tau term
+// under SPS), density diffusion. Under CSPM every grad_i W_ij of Eq. 11-12 (and of the strain
+// rate) is L_i^{-1} grad_i W_ij; density diffusion, the boundary pass and the time-step
+// reductions keep the plain gradient.
 //
 // GCC on AVX-512 prefers 256-bit vectors; BuiltSchemes.cpp, the one file that instantiates
 // this, asks for 512-bit ones (pragma at its top).
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -29,6 +36,8 @@
 #include "sph/ForceModel.hpp"
 #include "sph/GhostExchange.hpp"
 #include "sph/SimdMath.hpp"
+#include "sph/kernelCorrection/NoKernelCorrection.hpp"
+#include "sph/turbulence/NoTurbulence.hpp"
 
 namespace sph {
 
@@ -37,23 +46,28 @@ namespace detail {
 template <class T>
 struct Stage {
   AlignedVector<T> x, y, z, vx, vy, vz, rho, P, m, V, fl, p;
+  AlignedVector<T> tau[6];  // SPS only: neighbours' tau/rho^2, packed
   std::size_t capacity = 0;
-  void reserve(std::size_t n) {
+  void reserve(std::size_t n, int nTau) {
     if (n <= capacity) return;
     capacity = n + n / 2;
     for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &P, &m, &V, &fl, &p}) v->resize(capacity);
+    for (int k = 0; k < nTau; ++k) tau[k].resize(capacity);
   }
 };
 }  // namespace detail
 
 template <int Dim, template <int, class> class Kernel, template <class> class Visc,
-          template <class> class Diff, class T>
+          template <class> class Diff, class T, class Corr = NoKernelCorrection, class Turb = NoTurbulence>
 class Interactions final : public ForceModel {
  public:
   static constexpr int kLanes = int(64 / sizeof(T));  // one AVX-512 register
+  static constexpr int kSym = Dim == 2 ? 3 : 6;       // packed symmetric tensor
+  static constexpr bool kPrePass = Corr::active || Turb::active;
+  static constexpr bool kFluidFlag = Diff<T>::active || Turb::active;
 
   explicit Interactions(const PairParams& prm)
-      : prm_(prm), ker_(prm.h), visc_(prm), diff_(prm), dbc_(prm), mdbc_(prm) {}
+      : prm_(prm), ker_(prm.h), visc_(prm), diff_(prm), dbc_(prm), mdbc_(prm), corr_(prm), turb_(prm) {}
 
   ForceStats compute(ParticleStore& ps, const CellList& cells, Rates& rates, GhostExchange* halo) override {
     const std::size_t n = ps.size();
@@ -79,6 +93,15 @@ class Interactions final : public ForceModel {
       boundaryPass(ps, cells, rates, mdbc_, st, halo);
     else
       boundaryPass(ps, cells, rates, dbc_, st, halo);
+    if constexpr (kPrePass) {
+      prePass(ps, cells, st);
+      if constexpr (Turb::active)
+        if (halo) {
+          std::vector<std::vector<real>*> f;
+          for (auto& v : tau_) f.push_back(&v);
+          halo->updateFields(ps, f);  // ghosts' tau/rho^2 from their owners
+        }
+    }
     fluidPass(ps, cells, rates, st);
     return st;
   }
@@ -87,12 +110,13 @@ class Interactions final : public ForceModel {
   // Stages the candidates of `cell` that may lie within 2h of one of its particles: the cell's
   // particles are within s/2 of the cell box (skin bookkeeping), so a candidate is kept when
   // it is within 2h of the box grown by s/2. Returns the padded count.
-  template <bool FluidOnly>
+  // Pre: for pass 2b, which reads positions, volumes, velocities (SPS) and the fluid flag only.
+  template <bool FluidOnly, bool Pre = false>
   int stage(const ParticleStore& ps, const CellList& cells, std::uint32_t cell, detail::Stage<T>& s,
             const std::array<double, 3>& c) const {
     std::size_t total = 0;
     cells.forEachRange(cell, [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
-    s.reserve(total + std::size_t(kLanes) + 1);
+    s.reserve(total + std::size_t(kLanes) + 1, Turb::active ? kSym : 0);
     const double hb = 0.5 * cells.cellSize() + 0.5 * prm_.skin;
     const double sup2 = 4.0 * prm_.h * prm_.h;
     const double *px = ps.x.data(), *py = ps.y.data(), *pz = ps.z.data();
@@ -114,21 +138,30 @@ class Interactions final : public ForceModel {
         const real* __restrict ux = vx + b, * __restrict uy = vy + b, * __restrict uz = vz + b;
         const real* __restrict qrho = rho + b, * __restrict qm = m + b;
         const std::uint8_t* __restrict qt = type + b;
+        if constexpr (Turb::active && !Pre)
+          for (int t = 0; t < kSym; ++t) {
+            T* __restrict st = s.tau[t].data() + n;
+            const real* __restrict q = tau_[std::size_t(t)].data() + b;
+#pragma omp simd
+            for (int k = 0; k < len; ++k) st[k] = T(q[k]);
+          }
 #pragma omp simd
         for (int k = 0; k < len; ++k) {
           sx[k] = T(qx[k] - c[0]);
           sz[k] = T(qz[k] - c[2]);
-          svx[k] = T(ux[k]);
-          svz[k] = T(uz[k]);
-          if constexpr (Dim == 3) {
-            sy[k] = T(qy[k] - c[1]);
-            svy[k] = T(uy[k]);
+          if constexpr (Dim == 3) sy[k] = T(qy[k] - c[1]);
+          if constexpr (!Pre || Turb::active) {
+            svx[k] = T(ux[k]);
+            svz[k] = T(uz[k]);
+            if constexpr (Dim == 3) svy[k] = T(uy[k]);
           }
-          srho[k] = T(qrho[k]);
-          sm[k] = T(qm[k]);
+          if constexpr (!Pre) {
+            srho[k] = T(qrho[k]);
+            sm[k] = T(qm[k]);
+            sP[k] = T(P[k]);
+          }
           sV[k] = T(V[k]);
-          sP[k] = T(P[k]);
-          if constexpr (Diff<T>::active) sfl[k] = qt[k] == 0 ? T(1) : T(0);
+          if constexpr (kFluidFlag) sfl[k] = qt[k] == 0 ? T(1) : T(0);
         }
         n += len;
       });
@@ -174,6 +207,8 @@ class Interactions final : public ForceModel {
       s.vx[k] = s.vy[k] = s.vz[k] = T(0);
       s.rho[k] = T(prm_.eos.rho0);
       s.m[k] = s.V[k] = s.P[k] = s.p[k] = s.fl[k] = T(0);
+      if constexpr (Turb::active)
+        for (int t = 0; t < kSym; ++t) s.tau[t][k] = T(0);
     }
     return nPad;
   }
@@ -274,6 +309,138 @@ class Interactions final : public ForceModel {
     }
   }
 
+  // Pass 2b (CSPM and/or SPS), owned fluid particles: L_i = -sum_j V_j F r_ij r_ij^T (Eq. 4)
+  // inverted with the fallback of CSPM.hpp, and the velocity gradient
+  // G_i = sum_j V_j (u_j - u_i) (x) grad~_i W_ij = G_raw L_i^{-1} (L_i is symmetric), the wall
+  // distance l_v, nu_t and tau/rho^2 (Eq. 8-9). Neighbours: fluid and boundary particles.
+  void prePass(ParticleStore& ps, const CellList& cells, ForceStats& st) {
+    const std::size_t np = ps.size();
+    if constexpr (Corr::active)
+      for (auto& v : Linv_) v.assign(np, real(0));
+    real* nuT = nullptr;
+    if constexpr (Turb::active) {
+      for (auto& v : tau_) v.assign(np, real(0));  // boundary particles carry no SPS stress
+      if (!ps.hasField("nuT")) ps.addField("nuT");
+      nuT = ps.field("nuT").data();
+      std::fill(nuT, nuT + ps.owned(), real(0));
+    }
+    const auto& occ = cells.occupiedCells();
+    const std::uint8_t* type = ps.type.data();
+    const double *px = ps.x.data(), *py = ps.y.data(), *pz = ps.z.data();
+    const real *vx = ps.vx.data(), *vy = ps.vy.data(), *vz = ps.vz.data(), *rho = ps.rho.data();
+    const auto ker = ker_;
+    const T far2 = T(1e30), sup2 = T(4 * prm_.h * prm_.h);
+    std::uint64_t fallbacks = 0;
+    double maxNuT = 0;
+#pragma omp parallel reduction(+ : fallbacks) reduction(max : maxNuT)
+    {
+      detail::Stage<T>& s = stages_[std::size_t(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 8)
+      for (std::size_t ci = 0; ci < occ.size(); ++ci) {
+        const std::uint32_t cell = occ[ci];
+        const std::uint32_t b = cells.begin(cell), e = cells.end(cell);
+        bool any = false;
+        for (std::uint32_t i = b; i < e; ++i) any |= type[i] == 0;
+        if (!any) continue;
+        const auto c = cells.centre(cell);
+        const int n = stage<false, true>(ps, cells, cell, s, c);
+        const T* __restrict sx = s.x.data(), * __restrict sy = s.y.data(), * __restrict sz = s.z.data();
+        const T* __restrict svx = s.vx.data(), * __restrict svy = s.vy.data(), * __restrict svz = s.vz.data();
+        const T* __restrict sV = s.V.data(), * __restrict sfl = s.fl.data();
+        for (std::uint32_t i = b; i < e; ++i) {
+          if (type[i] != 0) continue;
+          const T xi = T(px[i] - c[0]), yi = T(py[i] - c[1]), zi = T(pz[i] - c[2]);
+          const T vxi = T(vx[i]), vyi = T(vy[i]), vzi = T(vz[i]);
+          // L packed (xx, xy, xz, yy, yz, zz); G row-major over (x, y, z) (2D: y terms unused).
+          T lxx = 0, lxy = 0, lxz = 0, lyy = 0, lyz = 0, lzz = 0;
+          T gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
+          T lv2 = far2;
+#pragma omp simd reduction(+ : lxx, lxy, lxz, lyy, lyz, lzz, gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz) \
+    reduction(min : lv2)
+          for (int k = 0; k < n; ++k) {
+            const T drx = xi - sx[k], drz = zi - sz[k];
+            T r2 = drx * drx + drz * drz, dry = 0;
+            if constexpr (Dim == 3) {
+              dry = yi - sy[k];
+              r2 += dry * dry;
+            }
+            const T r = simdSqrt(r2);
+            const T w = sV[k] * ker.gradFactor(r);  // V_j F
+            if constexpr (Corr::active) {
+              lxx -= w * drx * drx;
+              lxz -= w * drx * drz;
+              lzz -= w * drz * drz;
+              if constexpr (Dim == 3) {
+                lxy -= w * drx * dry;
+                lyy -= w * dry * dry;
+                lyz -= w * dry * drz;
+              }
+            }
+            if constexpr (Turb::active) {
+              // (u_j - u_i)_c V_j F r_ij,d
+              const T ux = (svx[k] - vxi) * w, uz = (svz[k] - vzi) * w;
+              gxx += ux * drx;
+              gxz += ux * drz;
+              gzx += uz * drx;
+              gzz += uz * drz;
+              if constexpr (Dim == 3) {
+                const T uy = (svy[k] - vyi) * w;
+                gxy += ux * dry;
+                gyx += uy * drx;
+                gyy += uy * dry;
+                gyz += uy * drz;
+                gzy += uz * dry;
+              }
+              const T d2 = sfl[k] > T(0) || r2 >= sup2 ? far2 : r2;  // l_v: boundary neighbours in 2h
+              lv2 = lv2 < d2 ? lv2 : d2;
+            }
+          }
+          double inv[kSym];  // L_i^{-1} packed, I without CSPM or on fallback
+          if constexpr (Corr::active) {
+            double L[kSym];
+            if constexpr (Dim == 2) {
+              L[0] = double(lxx), L[1] = double(lxz), L[2] = double(lzz);
+            } else {
+              L[0] = double(lxx), L[1] = double(lxy), L[2] = double(lxz);
+              L[3] = double(lyy), L[4] = double(lyz), L[5] = double(lzz);
+            }
+            fallbacks += corr_.template invert<Dim>(L, inv) ? 0 : 1;
+            for (int k = 0; k < kSym; ++k) Linv_[std::size_t(k)][i] = real(inv[k]);
+          } else {
+            for (int k = 0; k < kSym; ++k) inv[k] = k == 0 || k == kSym - 1 || (Dim == 3 && k == 3) ? 1 : 0;
+          }
+          if constexpr (Turb::active) {
+            double G[Dim * Dim], tau[kSym];
+            if constexpr (Dim == 2) {
+              // G = G_raw L^{-1} over (x, z); inv = (xx, xz, zz).
+              const double a = double(gxx), bb = double(gxz), cc = double(gzx), d = double(gzz);
+              G[0] = a * inv[0] + bb * inv[1];
+              G[1] = a * inv[1] + bb * inv[2];
+              G[2] = cc * inv[0] + d * inv[1];
+              G[3] = cc * inv[1] + d * inv[2];
+            } else {
+              const double R[3][3] = {{double(gxx), double(gxy), double(gxz)},
+                                      {double(gyx), double(gyy), double(gyz)},
+                                      {double(gzx), double(gzy), double(gzz)}};
+              const double M[3][3] = {
+                  {inv[0], inv[1], inv[2]}, {inv[1], inv[3], inv[4]}, {inv[2], inv[4], inv[5]}};
+              for (int r = 0; r < 3; ++r)
+                for (int q = 0; q < 3; ++q)
+                  G[r * 3 + q] = R[r][0] * M[0][q] + R[r][1] * M[1][q] + R[r][2] * M[2][q];
+            }
+            const double lv = double(lv2) < 1e29 ? std::sqrt(double(lv2)) : 1e15;
+            const double nu = turb_.template stress<Dim>(G, lv, double(rho[i]), tau);
+            for (int k = 0; k < kSym; ++k) tau_[std::size_t(k)][i] = real(tau[k]);
+            nuT[i] = real(nu);
+            maxNuT = std::max(maxNuT, nu);
+          }
+        }
+      }
+    }
+    st.correctionFallbacks += fallbacks;
+    st.maxNuT = std::max(st.maxNuT, maxNuT);
+  }
+
   void fluidPass(ParticleStore& ps, const CellList& cells, Rates& rates, ForceStats& st) {
     const auto& occ = cells.occupiedCells();
     const std::uint8_t* type = ps.type.data();
@@ -307,8 +474,22 @@ class Interactions final : public ForceModel {
         const T* __restrict svx = s.vx.data(), * __restrict svy = s.vy.data(), * __restrict svz = s.vz.data();
         const T* __restrict srho = s.rho.data(), * __restrict sV = s.V.data(), * __restrict sP = s.P.data();
         const T* __restrict sm = s.m.data(), * __restrict sfl = s.fl.data();
+        const T* __restrict st0 = s.tau[0].data(), * __restrict st1 = s.tau[1].data(),
+                            * __restrict st2 = s.tau[2].data(), * __restrict st3 = s.tau[3].data(),
+                            * __restrict st4 = s.tau[4].data(), * __restrict st5 = s.tau[5].data();
         for (std::uint32_t i = b; i < e; ++i) {
           if (type[i] != 0) continue;
+          // CSPM: L_i^{-1} packed; SPS: tau_i/rho_i^2 packed (unused entries of 2D: 0).
+          T m0 = 1, m1 = 0, m2 = 0, m3 = 1, m4 = 0, m5 = 1;
+          if constexpr (Corr::active) {
+            m0 = T(Linv_[0][i]), m1 = T(Linv_[1][i]), m2 = T(Linv_[2][i]);
+            if constexpr (Dim == 3) m3 = T(Linv_[3][i]), m4 = T(Linv_[4][i]), m5 = T(Linv_[5][i]);
+          }
+          T t0 = 0, t1 = 0, t2 = 0, t3 = 0, t4 = 0, t5 = 0;
+          if constexpr (Turb::active) {
+            t0 = T(tau_[0][i]), t1 = T(tau_[1][i]), t2 = T(tau_[2][i]);
+            if constexpr (Dim == 3) t3 = T(tau_[3][i]), t4 = T(tau_[4][i]), t5 = T(tau_[5][i]);
+          }
           const T xi = T(px[i] - c[0]), yi = T(py[i] - c[1]), zi = T(pz[i] - c[2]);
           const T vxi = T(vx[i]), vyi = T(vy[i]), vzi = T(vz[i]);
           const T rhoi = T(rho[i]), Pi = T(P[i]);
@@ -329,15 +510,46 @@ class Interactions final : public ForceModel {
             }
             const T r = simdSqrt(r2);
             const T F = ker.gradFactor(r);  // grad_i W_ij = F r_ij
+            // grad~_i W_ij = F rt: rt = L_i^{-1} r_ij under CSPM (Eq. 4), else r_ij.
+            T rtx = drx, rty = dry, rtz = drz, uDotG = udotr, rDotG = r2;
+            if constexpr (Corr::active) {
+              if constexpr (Dim == 2) {
+                rtx = m0 * drx + m1 * drz;
+                rtz = m1 * drx + m2 * drz;
+                uDotG = dvx * rtx + dvz * rtz;
+                rDotG = drx * rtx + drz * rtz;
+              } else {
+                rtx = m0 * drx + m1 * dry + m2 * drz;
+                rty = m1 * drx + m3 * dry + m4 * drz;
+                rtz = m2 * drx + m4 * dry + m5 * drz;
+                uDotG = dvx * rtx + dvy * rty + dvz * rtz;
+                rDotG = drx * rtx + dry * rty + drz * rtz;
+              }
+            }
             const T rhoSum = rhoi + srho[k];
             const T invD = T(1) / ((r2 + eta2) * rhoSum);
             const T invR = invD * rhoSum;              // 1/(r^2 + eta^2)
-            sdr += sV[k] * udotr * F;                  // Eq. 11
+            sdr += sV[k] * uDotG * F;                  // Eq. 11
             T cu = 0, cr = -(Pi + sP[k]) * sm[k] * F;  // Eq. 12, pressure
-            visc.add(sm[k], F, r2, udotr, invD, cu, cr);
-            sax += cr * drx + cu * dvx;
-            saz += cr * drz + cu * dvz;
-            if constexpr (Dim == 3) say += cr * dry + cu * dvy;
+            visc.add(sm[k], F, rDotG, udotr, invD, cu, cr);
+            sax += cr * rtx + cu * dvx;
+            saz += cr * rtz + cu * dvz;
+            if constexpr (Dim == 3) say += cr * rty + cu * dvy;
+            if constexpr (Turb::active) {
+              // Eq. 12, tau term: m_j (tau_i/rho_i^2 + tau_j/rho_j^2) . grad~_i W_ij.
+              const T mF = sm[k] * F;
+              if constexpr (Dim == 2) {
+                const T xx = t0 + st0[k], xz = t1 + st1[k], zz = t2 + st2[k];
+                sax += mF * (xx * rtx + xz * rtz);
+                saz += mF * (xz * rtx + zz * rtz);
+              } else {
+                const T xx = t0 + st0[k], xy = t1 + st1[k], xz = t2 + st2[k];
+                const T yy = t3 + st3[k], yz = t4 + st4[k], zz = t5 + st5[k];
+                sax += mF * (xx * rtx + xy * rty + xz * rtz);
+                say += mF * (xy * rtx + yy * rty + yz * rtz);
+                saz += mF * (xz * rtx + yz * rty + zz * rtz);
+              }
+            }
             if constexpr (Diff<T>::active) {
               T gdotr = gx * drx + gz * drz;
               if constexpr (Dim == 3) gdotr += gy * dry;
@@ -366,7 +578,11 @@ class Interactions final : public ForceModel {
   Diff<T> diff_;
   DynamicBoundary<T> dbc_;
   ModifiedDynamicBoundary<T> mdbc_;
+  Corr corr_;
+  Turb turb_;
   std::vector<real> V_, P_, pNew_;
+  std::array<std::vector<real>, Corr::active ? kSym : 0> Linv_;  // CSPM: L_i^{-1} packed, per particle
+  std::array<std::vector<real>, Turb::active ? kSym : 0> tau_;  // SPS: tau_i/rho_i^2 packed (ghosts: owners')
   std::vector<detail::Stage<T>> stages_;
 };
 

@@ -95,17 +95,20 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
     s.rhoMinFactor = b[0];
     s.rhoMaxFactor = b[1];
   }
-  // Models of the paper not built yet: accepted only when switched off, so no scheme is
-  // silently other than what the dictionary says.
-  for (const char* key : {"kernelCorrection", "turbulence"}) {
-    if (!d.found(key)) continue;
-    const Dictionary& m = d.isDict(key) ? d.subDict(key) : d;
-    const std::string k = d.isDict(key) ? "type" : key;
-    const std::string w = m.getWord(k);
-    if (w != "none")
-      m.error(k, "Unknown " + std::string(key) + " '" + w + "'; valid: none (" +
-                     (std::string(key) == "turbulence" ? "the SPS closure, Eq. 8-9" : "CSPM, Eq. 3-4") +
-                     ", is not built yet)");
+  // CSPM, Eq. 3-4: `kernelCorrection CSPM;` or { type CSPM; minDeterminant 0.5; maxCondition 25; }
+  s.kernelCorrection =
+      chooseModel(d, "kernelCorrection", {KernelCorrectionType::none, KernelCorrectionType::CSPM},
+                  s.kernelCorrection, sub);
+  if (sub && s.kernelCorrection == KernelCorrectionType::CSPM) {
+    s.cspmMinDeterminant = positive(*sub, "minDeterminant", s.cspmMinDeterminant, true);
+    s.cspmMaxCondition = positive(*sub, "maxCondition", s.cspmMaxCondition);
+  }
+  // SPS, Eq. 8-9: `turbulence SPS;` or { type SPS; Cs 0.1; kappa 0.4; CI 0.0066; }
+  s.turbulence = chooseModel(d, "turbulence", {TurbulenceType::none, TurbulenceType::SPS}, s.turbulence, sub);
+  if (sub && s.turbulence == TurbulenceType::SPS) {
+    s.smagorinskyCs = positive(*sub, "Cs", s.smagorinskyCs, true);
+    s.vonKarman = positive(*sub, "kappa", s.vonKarman, true);
+    s.spsCI = positive(*sub, "CI", s.spsCI, true);
   }
   return s;
 }

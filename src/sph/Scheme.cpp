@@ -50,6 +50,11 @@ std::unique_ptr<Scheme> Scheme::create(const SchemeSettings& s) {
   p.modifiedDBC = s.boundary == BoundaryType::modifiedDBC;
   p.wallDensityFromPressure = s.wallDensityFromPressure;
   p.skin = 2.0 * p.h * s.neighbourSkin;
+  p.cspmMinDeterminant = s.cspmMinDeterminant;
+  p.cspmMaxCondition = s.cspmMaxCondition;
+  p.smagorinskyCs = s.smagorinskyCs;
+  p.vonKarman = s.vonKarman;
+  p.spsCI = s.spsCI;
   const std::string name = s.combinationName();
   auto forces = makeForceModel(name, p);
   if (!forces)
@@ -75,7 +80,7 @@ double Scheme::deltaTLimit(const ForceStats& st) const {
   const double dtf = a > 0 ? std::sqrt(h / a) : std::numeric_limits<double>::infinity();
   const double dtcv = h / (settings_.c0 + h * st.maxMu);
   double dt = settings_.cflNumber * std::min(dtf, dtcv);
-  if (nuMax_ > 0) dt = std::min(dt, 0.125 * h * h / nuMax_);
+  if (nuMax_ + st.maxNuT > 0) dt = std::min(dt, 0.125 * h * h / (nuMax_ + st.maxNuT));  // SPS: + nu_t
   return std::min(dt, settings_.maxDeltaT);
 }
 
@@ -134,6 +139,7 @@ ForceStats Scheme::evaluateForces(ParticleStore& ps) {
   timings_.forces += seconds(t0, Clock::now()) - comm;
   timings_.communication += comm;
   ++timings_.evaluations;
+  timings_.correctionFallbacks += st.correctionFallbacks;
   return st;
 }
 
@@ -162,6 +168,8 @@ void Scheme::initialise(ParticleStore& ps) {
         throw FatalError("Scheme::initialise: 2D needs y = 0 and vy = 0 (particle id " +
                          std::to_string(ps.id[i]) + ")");
   needSort_ = true;
+  // A restart with SPS switched off must not carry (and write) a stale eddy viscosity.
+  if (settings_.turbulence == TurbulenceType::none) ps.removeField("nuT");
   eosAll(ps, false);
   ensureNeighbours(ps, 0.0, true);  // with a halo: migration and ghosts first
   // One evaluation for the first dt; it may set wall densities from their pressure (modified

@@ -44,6 +44,7 @@ struct SchemeTimings {
   double integration = 0;      // updates, checks, removal (the rest of step())
   double communication = 0;    // halo updates, migration, reductions (MPI runs)
   std::uint64_t steps = 0, particleSteps = 0, evaluations = 0, sorts = 0;
+  std::uint64_t correctionFallbacks = 0;  // CSPM: particle evaluations left uncorrected
   double total() const { return neighbourSearch + forces + integration + communication; }
   double nsPerParticleStep() const { return particleSteps ? 1e9 * total() / double(particleSteps) : 0; }
 };

@@ -37,6 +37,8 @@ const char* toName(DensityDiffusionType d) {
   return "?";
 }
 const char* toName(BoundaryType b) { return b == BoundaryType::modifiedDBC ? "modifiedDBC" : "DBC"; }
+const char* toName(KernelCorrectionType k) { return k == KernelCorrectionType::CSPM ? "CSPM" : "none"; }
+const char* toName(TurbulenceType t) { return t == TurbulenceType::SPS ? "SPS" : "none"; }
 const char* toName(IntegratorType i) { return i == IntegratorType::symplectic ? "symplectic" : "verlet"; }
 const char* toName(PairPrecision p) { return p == PairPrecision::single ? "single" : "double"; }
 
@@ -72,6 +74,8 @@ void SchemeSettings::validate() const {
   require(alpha >= 0, "alpha must be >= 0");
   require(delta >= 0, "delta must be >= 0");
   require(beta >= 0 && beta <= 1, "beta must be in [0, 1]");
+  require(cspmMinDeterminant >= 0 && cspmMaxCondition > 0, "CSPM thresholds must be >= 0 and > 0");
+  require(smagorinskyCs >= 0 && vonKarman >= 0 && spsCI >= 0, "SPS constants must be >= 0");
   require(verletSteps >= 1, "verletSteps must be >= 1");
   require(cflNumber > 0 && cflNumber <= 1, "cflNumber must be in (0, 1]");
   require(maxDeltaT > 0, "maxDeltaT must be > 0");
@@ -84,6 +88,8 @@ std::string SchemeSettings::combinationName() const {
   std::ostringstream os;
   os << dimension << "D " << toName(kernel) << ' ' << toName(viscosity) << ' ' << toName(densityDiffusion)
      << ' ' << toName(precision);
+  if (kernelCorrection != KernelCorrectionType::none) os << ' ' << toName(kernelCorrection);
+  if (turbulence != TurbulenceType::none) os << ' ' << toName(turbulence);
   return os.str();
 }
 

@@ -12,6 +12,8 @@ enum class KernelType { WendlandC2, cubicSpline };
 enum class ViscosityType { laminar, artificial };
 enum class DensityDiffusionType { none, MolteniColagrossi, Fourtakas };
 enum class BoundaryType { modifiedDBC, DBC };
+enum class KernelCorrectionType { none, CSPM };  // Eq. 3-4
+enum class TurbulenceType { none, SPS };         // Eq. 8-9
 enum class IntegratorType { symplectic, verlet };
 // Arithmetic of the per-pair loop. Positions are float64 either way; in `single` the pair
 // terms are formed in float from float64 position differences (as DualSPHysics does).
@@ -33,6 +35,13 @@ struct SchemeSettings {
   double alpha = 0.01;  // Monaghan artificial viscosity coefficient
   DensityDiffusionType densityDiffusion = DensityDiffusionType::none;
   double delta = 0.1;  // delta-SPH coefficient
+  // CSPM (Eq. 4): the plain gradient where det L <= cspmMinDeterminant or the Frobenius
+  // condition number of L exceeds cspmMaxCondition (src/sph/kernelCorrection/CSPM.hpp).
+  KernelCorrectionType kernelCorrection = KernelCorrectionType::none;
+  double cspmMinDeterminant = 0.5, cspmMaxCondition = 25;
+  // SPS (Eq. 8-9): Smagorinsky Cs, von Karman kappa (Bradbrook limit), Yoshizawa C_I.
+  TurbulenceType turbulence = TurbulenceType::none;
+  double smagorinskyCs = 0.1, vonKarman = 0.4, spsCI = 0.0066;
   BoundaryType boundary = BoundaryType::modifiedDBC;
   double beta = 0.7;  // modified DBC blending, Eq. 13
   // Modified DBC: after Eq. 13 the boundary particle's density is set from its pressure
@@ -66,7 +75,8 @@ struct SchemeSettings {
   // Throws FatalError naming the first bad value.
   void validate() const;
   // The name of the compiled pair-loop combination these settings need,
-  // e.g. "2D WendlandC2 artificial Fourtakas single".
+  // e.g. "2D WendlandC2 artificial Fourtakas single", followed by " CSPM" and " SPS" when
+  // those are on.
   std::string combinationName() const;
 };
 
@@ -75,6 +85,8 @@ const char* toName(KernelType);
 const char* toName(ViscosityType);
 const char* toName(DensityDiffusionType);
 const char* toName(BoundaryType);
+const char* toName(KernelCorrectionType);
+const char* toName(TurbulenceType);
 const char* toName(IntegratorType);
 const char* toName(PairPrecision);
 KernelType kernelFromName(const std::string&);

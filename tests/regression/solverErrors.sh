@@ -22,8 +22,11 @@ sed -i 's/beta        0.7;/beta        1.7;/' constant/sphProperties
 expectError "beta out of range" "sphProperties:" "beta" "[0, 1]"
 sed -i 's/cflNumber   0.2;/cflNumber   abc;/' constant/sphProperties
 expectError "not a number" "sphProperties:" "cflNumber"
-echo "turbulence { type SPS; }" >> constant/sphProperties
-expectError "model not built yet" "turbulence" "none"
+echo "turbulence { type kEpsilon; }" >> constant/sphProperties
+expectError "unknown turbulence model" "turbulence" "kEpsilon" "none SPS"
+sed -i 's/^kernel .*/kernel          cubicSpline;/' constant/sphProperties
+echo "kernelCorrection CSPM;" >> constant/sphProperties
+expectError "combination not built" "not built" "2D WendlandC2 artificial none single CSPM"
 sed -i 's/^endTime .*/endTime -1/' system/controlDict
 expectError "missing semicolon in controlDict" "controlDict" ";"
 sed -i 's/^endTime .*/endTime 1;/' system/controlDict

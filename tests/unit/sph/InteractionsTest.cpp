@@ -1,7 +1,8 @@
 // Pair loop cross-check in the manner of SWIFT (DESIGN §9): a slow, obvious, serial O(N^2)
 // double-precision evaluation of Eq. 10-15 and the documented viscosity and density-diffusion
-// terms, compared with Scheme::evaluateForces (sorted cells, staged SIMD loop, OpenMP) for
-// every built combination. Plus momentum conservation, thread-count independence and errors.
+// terms, with the CSPM correction (Eq. 4) and the SPS stress (Eq. 8-9, Eq. 12's tau term), compared with
+// Scheme::evaluateForces (sorted cells, staged SIMD loop, OpenMP) for every built combination. Plus momentum
+// conservation, thread-count independence and errors.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -77,6 +78,8 @@ struct Combo {
   DensityDiffusionType diff;
   BoundaryType bnd;
   PairPrecision prec;
+  KernelCorrectionType corr = KernelCorrectionType::none;
+  TurbulenceType turb = TurbulenceType::none;
 };
 
 SchemeSettings settingsFor(const Combo& c) {
@@ -96,6 +99,10 @@ SchemeSettings settingsFor(const Combo& c) {
   s.boundary = c.bnd;
   s.beta = 0.7;
   s.precision = c.prec;
+  s.kernelCorrection = c.corr;
+  s.turbulence = c.turb;
+  s.smagorinskyCs = 2;  // large, so that the SPS stress is well above the tolerance
+  s.spsCI = 0.5;
   return s;
 }
 
@@ -141,8 +148,48 @@ struct RefResult {
   // Magnitude scales: sum of |terms| (the comparison is relative to them). A pressure's scale is
   // B (rho/rho0)^gamma + B, the size of what Eq. 10 subtracts (its round-off does not vanish at p = 0).
   std::map<std::uint64_t, double> aMag, drhoMag, pMag;
+  std::map<std::uint64_t, double> nuT;  // SPS, fluid
   double maxAccel2 = 0, maxMu = 0;
+  std::uint64_t fallbacks = 0;  // CSPM
 };
+
+using M3 = std::array<std::array<double, 3>, 3>;
+V3 mul(const M3& m, const V3& v) { return {dot(m[0], v), dot(m[1], v), dot(m[2], v)}; }
+
+// Eq. 4's L^{-1} over the dim x dim block (2D: x, z), or I where CSPM falls back: det <= minDet
+// or |L|_F |L^-1|_F > maxCond.
+M3 cspmInverse(const M3& L, int dim, double minDet, double maxCond, bool& fellBack) {
+  M3 inv{};
+  for (int d = 0; d < 3; ++d) inv[d][d] = 1;
+  double det, nL = 0, nI = 0;
+  M3 a{};
+  if (dim == 2) {
+    det = L[0][0] * L[2][2] - L[0][2] * L[2][0];
+    a[0][0] = L[2][2], a[0][2] = -L[0][2], a[2][0] = -L[2][0], a[2][2] = L[0][0];
+    a[1][1] = det;  // (y stays 1)
+  } else {
+    det = L[0][0] * (L[1][1] * L[2][2] - L[1][2] * L[2][1]) -
+          L[0][1] * (L[1][0] * L[2][2] - L[1][2] * L[2][0]) +
+          L[0][2] * (L[1][0] * L[2][1] - L[1][1] * L[2][0]);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        const int r1 = (c + 1) % 3, r2 = (c + 2) % 3, c1 = (r + 1) % 3, c2 = (r + 2) % 3;
+        a[r][c] = L[r1][c1] * L[r2][c2] - L[r1][c2] * L[r2][c1];  // adjugate
+      }
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      if (dim == 3 || (r != 1 && c != 1)) {
+        nL += L[r][c] * L[r][c];
+        nI += a[r][c] * a[r][c];
+      }
+  fellBack = !(det > minDet && std::sqrt(nL * nI) <= maxCond * det);
+  if (!fellBack)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        inv[r][c] = (dim == 2 && (r == 1 || c == 1)) ? (r == c ? 1 : 0) : a[r][c] / det;
+  return inv;
+}
 
 // The slow, obvious twin: Eq. 10-15, the viscosity and diffusion headers' formulas.
 RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
@@ -205,6 +252,51 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
       Vol[k] = m[k] / rho[k];
     }
   }
+  // CSPM (Eq. 4) and SPS (Eq. 8-9) per fluid particle, over all neighbours in the support.
+  const bool cspm = s.kernelCorrection == KernelCorrectionType::CSPM,
+             sps = s.turbulence == TurbulenceType::SPS;
+  std::vector<M3> Linv(n), tau(n);  // L^{-1}; tau/rho^2
+  for (std::size_t i = 0; i < n; ++i) {
+    Linv[i] = M3{};
+    tau[i] = M3{};
+    for (int d = 0; d < 3; ++d) Linv[i][d][d] = 1;
+    if (!fluid[i]) continue;
+    M3 L{}, G{};
+    double lv = 1e300;
+    if (cspm) {
+      for (std::size_t j = 0; j < n; ++j) {
+        const V3 gW = K.grad(sub(r[i], r[j])), rji = sub(r[j], r[i]);
+        for (int c = 0; c < 3; ++c)
+          for (int d = 0; d < 3; ++d) L[c][d] += Vol[j] * rji[c] * gW[d];
+      }
+      bool fb = false;
+      Linv[i] = cspmInverse(L, s.dimension, s.cspmMinDeterminant, s.cspmMaxCondition, fb);
+      out.fallbacks += fb;
+    }
+    if (!sps) continue;
+    for (std::size_t j = 0; j < n; ++j) {
+      const V3 rij = sub(r[i], r[j]);
+      if (j == i || dot(rij, rij) >= 4 * h * h) continue;
+      const V3 gW = mul(Linv[i], K.grad(rij)), uji = sub(v[j], v[i]);
+      for (int c = 0; c < 3; ++c)
+        for (int d = 0; d < 3; ++d) G[c][d] += Vol[j] * uji[c] * gW[d];  // du_c/dx_d
+      if (!fluid[j]) lv = std::min(lv, norm(rij));
+    }
+    M3 S{};
+    double s2 = 0;
+    for (int c = 0; c < 3; ++c)
+      for (int d = 0; d < 3; ++d) {
+        S[c][d] = 0.5 * (G[c][d] + G[d][c]);
+        s2 += S[c][d] * S[c][d];
+      }
+    const double absS = std::sqrt(2 * s2), l = std::min(s.smagorinskyCs * s.dx, s.vonKarman * lv);
+    const double nuT = l * l * absS, k = s.spsCI * s.dx * s.dx * absS * absS;  // Eq. 9; Yoshizawa k
+    for (int c = 0; c < 3; ++c)
+      for (int d = 0; d < 3; ++d)
+        if (s.dimension == 3 || (c != 1 && d != 1))
+          tau[i][c][d] = (2 * nuT * S[c][d] - (c == d ? 2.0 / 3.0 * k : 0.0)) / rho[i];  // Eq. 8 / rho
+    out.nuT[ps.id[i]] = nuT;
+  }
   // Fluid particles: Eq. 11, Eq. 12 with the chosen viscosity, density diffusion.
   for (std::size_t i = 0; i < n; ++i) {
     if (!fluid[i]) continue;
@@ -213,7 +305,8 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
     const double ci2 = gam * (B + p[i]) / rho[i];  // dp/drho, Fourtakas
     for (std::size_t j = 0; j < n; ++j) {
       if (j == i) continue;
-      const V3 rij = sub(r[i], r[j]), uij = sub(v[i], v[j]), gW = K.grad(rij);
+      const V3 rij = sub(r[i], r[j]), uij = sub(v[i], v[j]), gW0 = K.grad(rij);
+      const V3 gW = mul(Linv[i], gW0);  // CSPM: grad~_i W_ij (Eq. 4); else grad_i W_ij
       const double r2 = dot(rij, rij);
       if (r2 >= 4 * h * h) continue;
       const double t = Vol[j] * dot(uij, gW);  // Eq. 11
@@ -222,6 +315,8 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
       V3 term{0, 0, 0};
       const double Pij = pb[i] / (rho[i] * rho[i]) + pb[j] / (rho[j] * rho[j]);
       for (int d = 0; d < 3; ++d) term[d] -= m[j] * Pij * gW[d];  // Eq. 12, pressure
+      for (int c = 0; c < 3; ++c)
+        for (int d = 0; d < 3; ++d) term[c] += m[j] * (tau[i][c][d] + tau[j][c][d]) * gW[d];  // Eq. 12, tau
       aMag += m[j] * (pScale[i] / (rho[i] * rho[i]) + pScale[j] / (rho[j] * rho[j])) * norm(gW);
       if (s.viscosity == ViscosityType::laminar) {
         // Eq. 12, Lo & Shao: 4 nu0 m_j (r_ij . grad_i W_ij) u_ij / ((rho_i + rho_j)(r^2 + psi^2)).
@@ -241,7 +336,7 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
         double drho = rho[j] - rho[i];
         if (s.densityDiffusion == DensityDiffusionType::Fourtakas)
           drho -= rho0 * dot(g, sub(r[j], r[i])) / ci2;
-        const double td = 2 * s.delta * h * s.c0 * drho * dot(sub(r[j], r[i]), gW) * Vol[j] / (r2 + eta2);
+        const double td = 2 * s.delta * h * s.c0 * drho * dot(sub(r[j], r[i]), gW0) * Vol[j] / (r2 + eta2);
         dd += td;
         ddMag += std::abs(td);
       }
@@ -261,6 +356,8 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
 
 std::string comboName(const Combo& c) {
   SchemeSettings s = settingsFor(c);
+  s.kernelCorrection = c.corr;
+  s.turbulence = c.turb;
   std::string n = s.combinationName() + ' ' + toName(c.bnd);
   std::replace(n.begin(), n.end(), ' ', '_');
   return n;
@@ -274,13 +371,33 @@ Combo toCombo(const ComboTuple& t) {
 
 class InteractionsCrossCheck : public ::testing::TestWithParam<ComboTuple> {};
 
+// The built CSPM / SPS combinations (BuiltSchemes.cpp), with both boundary treatments.
+std::vector<Combo> modelCombos() {
+  std::vector<Combo> v;
+  for (int dim : {2, 3})
+    for (auto visc : {ViscosityType::laminar, ViscosityType::artificial})
+      for (auto diff : {DensityDiffusionType::none, DensityDiffusionType::Fourtakas})
+        for (auto bnd : {BoundaryType::modifiedDBC, BoundaryType::DBC})
+          for (auto prec : {PairPrecision::double_, PairPrecision::single})
+            for (auto [corr, turb] : {std::pair{KernelCorrectionType::CSPM, TurbulenceType::none},
+                                      std::pair{KernelCorrectionType::none, TurbulenceType::SPS},
+                                      std::pair{KernelCorrectionType::CSPM, TurbulenceType::SPS}}) {
+              if (turb == TurbulenceType::SPS && corr == KernelCorrectionType::CSPM &&
+                  visc != ViscosityType::laminar)
+                continue;
+              v.push_back({dim, KernelType::WendlandC2, visc, diff, bnd, prec, corr, turb});
+            }
+  return v;
+}
+
+class ModelsCrossCheck : public ::testing::TestWithParam<Combo> {};
+
 }  // namespace
 
 // Relative tolerance against the sum of |terms| of each result: 1e-10 in double (round-off of
 // ~100 terms, the 4-Newton-step square root), 1e-4 in single (float pair terms).
-TEST_P(InteractionsCrossCheck, MatchesBruteForce) {
+static void crossCheck(const Combo& c) {
   const ScopedThreads oneThread(1);
-  const Combo c = toCombo(GetParam());
   SchemeSettings s = settingsFor(c);
   s.wallDensityFromPressure = c.dim == 3;  // both settings of the modified DBC are checked
   ParticleStore ps = perturbedBlock(c.dim, s.dx, 42u + unsigned(c.dim));
@@ -312,7 +429,26 @@ TEST_P(InteractionsCrossCheck, MatchesBruteForce) {
   EXPECT_EQ(checked, int(ps.size()));
   EXPECT_NEAR(st.maxAccel2, ref.maxAccel2, tol * ref.maxAccel2);
   EXPECT_NEAR(st.maxMu, ref.maxMu, tol * ref.maxMu);
+  EXPECT_EQ(st.correctionFallbacks, ref.fallbacks);
+  EXPECT_EQ(ps.hasField("nuT"), c.turb == TurbulenceType::SPS) << "nuT only with SPS";
+  if (c.turb == TurbulenceType::SPS) {
+    double worst = 0, maxNu = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (ps.type[i] == 0) {
+        const double want = ref.nuT.at(ps.id[i]);
+        worst = std::max(worst, std::abs(ps.field("nuT")[i] - want) / want);
+        maxNu = std::max(maxNu, want);
+      }
+    EXPECT_LE(worst, tol) << "nu_t (Eq. 9)";
+    EXPECT_NEAR(st.maxNuT, maxNu, tol * maxNu);
+  }
 }
+
+TEST_P(InteractionsCrossCheck, MatchesBruteForce) { crossCheck(toCombo(GetParam())); }
+TEST_P(ModelsCrossCheck, MatchesBruteForce) { crossCheck(GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(Models, ModelsCrossCheck, ::testing::ValuesIn(modelCombos()),
+                         [](const ::testing::TestParamInfo<Combo>& info) { return comboName(info.param); });
 
 INSTANTIATE_TEST_SUITE_P(
     Interactions, InteractionsCrossCheck,
@@ -348,7 +484,12 @@ TEST(InteractionsReference, TermsAreSignificant) {
     }
     return worst;
   };
-  SchemeSettings mdbc = s, art = s, inviscid = s, mc = s, fo = s;
+  SchemeSettings mdbc = s, art = s, inviscid = s, mc = s, fo = s, cspm = s, sps = s;
+  cspm.kernelCorrection = KernelCorrectionType::CSPM;
+  sps.turbulence = TurbulenceType::SPS;
+  EXPECT_GT(maxRelDiff(s, cspm, false), 1e-3) << "CSPM correction (Eq. 4), momentum";
+  EXPECT_GT(maxRelDiff(s, cspm, true), 1e-3) << "CSPM correction (Eq. 4), continuity";
+  EXPECT_GT(maxRelDiff(s, sps, false), 1e-3) << "SPS stress (Eq. 8-9, 12)";
   mdbc.boundary = BoundaryType::modifiedDBC;
   art.viscosity = ViscosityType::artificial;
   inviscid.nu0 = 0;
@@ -427,9 +568,15 @@ TEST(InteractionsConservation, CloudConservesMomentum) {
 TEST(InteractionsThreads, BitwiseIdenticalWithOneAndTwoThreads) {
   const ScopedThreads restore(omp_get_max_threads());
   for (int dim : {2, 3})
-    for (auto prec : {PairPrecision::single, PairPrecision::double_}) {
-      SchemeSettings s = settingsFor({dim, KernelType::WendlandC2, ViscosityType::artificial,
-                                      DensityDiffusionType::Fourtakas, BoundaryType::modifiedDBC, prec});
+    for (int variant = 0; variant < 3; ++variant) {
+      // 0, 1: artificial viscosity, single and double; 2: laminar with CSPM and SPS (their pre-pass).
+      const PairPrecision prec = variant == 1 ? PairPrecision::double_ : PairPrecision::single;
+      SchemeSettings s =
+          settingsFor(variant < 2 ? Combo{dim, KernelType::WendlandC2, ViscosityType::artificial,
+                                          DensityDiffusionType::Fourtakas, BoundaryType::modifiedDBC, prec}
+                                  : Combo{dim, KernelType::WendlandC2, ViscosityType::laminar,
+                                          DensityDiffusionType::Fourtakas, BoundaryType::modifiedDBC, prec,
+                                          KernelCorrectionType::CSPM, TurbulenceType::SPS});
       // A bigger block: many cells, so that both threads get work.
       ParticleStore ps;
       for (unsigned b = 0; b < (dim == 2 ? 12u : 4u); ++b) {
@@ -466,6 +613,10 @@ TEST(InteractionsThreads, BitwiseIdenticalWithOneAndTwoThreads) {
       EXPECT_TRUE(same(ps.rho, ps2.rho)) << dim << "D " << toName(prec);
       EXPECT_EQ(st1.maxAccel2, st2.maxAccel2);
       EXPECT_EQ(st1.maxMu, st2.maxMu);
+      EXPECT_EQ(st1.correctionFallbacks, st2.correctionFallbacks);
+      if (variant == 2) {
+        EXPECT_TRUE(same(ps.field("nuT"), ps2.field("nuT"))) << dim << "D nuT";
+      }
     }
 }
 
@@ -487,7 +638,18 @@ TEST(InteractionsCreate, BuiltCombinationsAndErrors) {
             EXPECT_NO_THROW(Scheme::create(s));
             ++expected;
           }
+  for (const Combo& c : modelCombos())
+    if (c.bnd == BoundaryType::modifiedDBC) {
+      const SchemeSettings s = settingsFor(c);
+      EXPECT_TRUE(names.count(s.combinationName())) << s.combinationName();
+      EXPECT_NO_THROW(Scheme::create(s));
+      ++expected;
+    }
   EXPECT_EQ(built.size(), expected);
+  SchemeSettings cubicCspm =
+      settingsFor({2, KernelType::cubicSpline, ViscosityType::laminar, DensityDiffusionType::none,
+                   BoundaryType::modifiedDBC, PairPrecision::single, KernelCorrectionType::CSPM});
+  EXPECT_THROW(Scheme::create(cubicCspm), FatalError) << "a combination that is not built";
   EXPECT_EQ(makeForceModel("4D WendlandC2 laminar none single", PairParams{}), nullptr);
 
   auto message = [](const SchemeSettings& s) {

@@ -1,0 +1,42 @@
+#!/bin/bash
+# Issue 6 under MPI: damBreak2D at dx = 0.02 with the paper's scheme (laminar viscosity, CSPM
+# Eq. 3-4, SPS Eq. 8-9; double precision) decomposed into 2 and 3 slabs matches the serial run
+# particle by particle after 200+ steps (tolerance 1e-6 relative, as parallelDamBreak2D), nuT
+# included: the SPS stresses that neighbours read reach the ghosts from their owners.
+. "$(dirname "$0")/common.sh.inc"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+freshCase parallelDamBreak2DModels damBreak2D
+setKey system/setupDict dx 0.02
+setKey system/controlDict endTime 0.04
+setKey system/controlDict writeInterval 0.02
+sed -i "s/type        artificial;/type        laminar;/" constant/sphProperties
+printf 'precision double;\nkernelCorrection CSPM;\nturbulence SPS;\n' >> constant/sphProperties
+setupCase > log.setupCase
+base=$PWD
+for n in 2 3; do rm -rf ../p$n; cp -r "$base" ../p$n; done
+wcsphSolver > log.wcsphSolver 2>&1 || fail "serial run failed: $(tail -3 log.wcsphSolver)"
+steps=$(grep -o "End of run: [0-9]* steps" log.wcsphSolver | grep -o "[0-9]*")
+[ "$steps" -ge 200 ] || fail "only $steps steps: the comparison needs 200"
+for n in 2 3; do
+  cd ../p$n
+  printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains %d;\nmethod slab;\n' $n > system/decomposeParDict
+  decomposeCase > log.decomposeCase 2>&1 || fail "decomposeCase ($n): $(tail -3 log.decomposeCase)"
+  timeout 300 mpirun --oversubscribe -np $n wcsphSolver -parallel > log.wcsphSolver 2>&1 ||
+    fail "$n processes: $(tail -5 log.wcsphSolver)"
+  grep -q "$steps steps" log.wcsphSolver || fail "$n processes took other steps than the serial $steps"
+  reconstructCase > log.reconstructCase 2>&1 || fail "reconstructCase failed"
+  echo "== $n processes, $steps steps"
+  $PY "$checks/compareParticles.py" --tol 1e-6 "$base/0.04/particles.h5" 0.04/particles.h5 ||
+    fail "$n processes differ from the serial run"
+  $PY - "$base/0.04/particles.h5" 0.04/particles.h5 <<'P' || fail "$n processes: nuT differs"
+import sys
+import h5py, numpy as np
+with h5py.File(sys.argv[1]) as a, h5py.File(sys.argv[2]) as b:
+    ia, ib = np.argsort(a["id"][:]), np.argsort(b["id"][:])
+    na, nb = a["nuT"][:][ia], b["nuT"][:][ib]
+    d = np.abs(na - nb).max() / na.max()
+    print(f"nuT       max difference {d:.3e} relative (scale {na.max():.4g} m2/s)")
+    sys.exit(0 if d <= 1e-6 and na.max() > 0 else 1)
+P
+done
+echo "parallelDamBreak2DModels: OK"

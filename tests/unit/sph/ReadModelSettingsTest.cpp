@@ -1,0 +1,74 @@
+// constant/sphProperties words of the paper's optional models (src/sph/ReadSchemeSettings.cpp):
+// `kernelCorrection` (Eq. 3-4) and `turbulence` (Eq. 8-9), short and dictionary forms, their
+// defaults (off), constants and errors, and the combination name each selects.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/Error.hpp"
+#include "sph/ReadSchemeSettings.hpp"
+
+using namespace sph;
+
+namespace {
+
+SchemeSettings read(const std::string& text) {
+  const Dictionary d = Dictionary::parse("c0 20;\n" + text, "sphProperties");
+  return readSchemeSettings(d, PhysicalProperties{}, 2, 0.01, 1.0);
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    read(text);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(ReadModelSettings, OffByDefault) {
+  const SchemeSettings s = read("");
+  EXPECT_EQ(s.kernelCorrection, KernelCorrectionType::none);
+  EXPECT_EQ(s.turbulence, TurbulenceType::none);
+  EXPECT_EQ(s.combinationName(), "2D WendlandC2 laminar none single");
+}
+
+TEST(ReadModelSettings, ShortForms) {
+  const SchemeSettings s = read("kernelCorrection CSPM;\nturbulence SPS;\n");
+  EXPECT_EQ(s.kernelCorrection, KernelCorrectionType::CSPM);
+  EXPECT_EQ(s.turbulence, TurbulenceType::SPS);
+  EXPECT_DOUBLE_EQ(s.cspmMinDeterminant, 0.5);
+  EXPECT_DOUBLE_EQ(s.cspmMaxCondition, 25);
+  EXPECT_DOUBLE_EQ(s.smagorinskyCs, 0.1);  // Eq. 9
+  EXPECT_DOUBLE_EQ(s.vonKarman, 0.4);
+  EXPECT_DOUBLE_EQ(s.spsCI, 0.0066);
+  EXPECT_EQ(s.combinationName(), "2D WendlandC2 laminar none single CSPM SPS");
+}
+
+TEST(ReadModelSettings, DictionaryForms) {
+  const SchemeSettings s = read(
+      "kernelCorrection { type CSPM; minDeterminant 0.3; maxCondition 40; }\n"
+      "turbulence { type SPS; Cs 0.12; kappa 0.41; CI 0.007; }\n");
+  EXPECT_DOUBLE_EQ(s.cspmMinDeterminant, 0.3);
+  EXPECT_DOUBLE_EQ(s.cspmMaxCondition, 40);
+  EXPECT_DOUBLE_EQ(s.smagorinskyCs, 0.12);
+  EXPECT_DOUBLE_EQ(s.vonKarman, 0.41);
+  EXPECT_DOUBLE_EQ(s.spsCI, 0.007);
+  const SchemeSettings off = read("kernelCorrection { type none; }\nturbulence none;\n");
+  EXPECT_EQ(off.kernelCorrection, KernelCorrectionType::none);
+  EXPECT_EQ(off.turbulence, TurbulenceType::none);
+}
+
+TEST(ReadModelSettings, Errors) {
+  const std::string a = errorOf("kernelCorrection MLS;\n");
+  EXPECT_NE(a.find("kernelCorrection"), std::string::npos) << a;
+  EXPECT_NE(a.find("none CSPM"), std::string::npos) << a;
+  const std::string b = errorOf("turbulence { type kEpsilon; }\n");
+  EXPECT_NE(b.find("none SPS"), std::string::npos) << b;
+  const std::string c = errorOf("turbulence { type SPS; Cs -1; }\n");
+  EXPECT_NE(c.find("Cs"), std::string::npos) << c;
+  const std::string d = errorOf("kernelCorrection { type CSPM; maxCondition 0; }\n");
+  EXPECT_NE(d.find("maxCondition"), std::string::npos) << d;
+}
