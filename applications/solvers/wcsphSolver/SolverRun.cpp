@@ -103,7 +103,8 @@ void printReport(const SchemeTimings& t, double wall, double output, double func
             << comm.max(t.total()) * 1e9 / particleSteps << " ns), " << t.evaluations
             << " force evaluations, " << t.sorts << " re-sorts\n";
   if (const std::uint64_t f = comm.sum(t.correctionFallbacks))
-    std::cout << "  CSPM: " << f << " particle evaluations fell back to the uncorrected kernel (docs/models.md)\n";
+    std::cout << "  CSPM: " << f
+              << " particle evaluations fell back to the uncorrected kernel (docs/models.md)\n";
   if (halo) {
     const double bytes = double(comm.sum(halo->bytesSent())) / double(comm.size()) / double(t.steps);
     std::cout << "  " << comm.size() << " processes: " << std::setprecision(4) << perPS * comm.size()
