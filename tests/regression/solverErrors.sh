@@ -34,6 +34,11 @@ cp system/controlDict controlDict.good
 sed -i 's/^functions/functions\n{\n    wall { type forces; patches (tnak); }\n}\nunusedFunctions/' system/controlDict
 expectError "unknown forces patch" "controlDict:" "patches" "tnak" "valid: tank column"
 cp controlDict.good system/controlDict
+printf 'FoamFile { version 2.0; format ascii; class dictionary; object waveProperties; }\nwaveMakers\n{\n    paddle\n    {\n        type piston;\n        patch flap;\n        height 0.1; period 1.2; depth 0.5;\n    }\n}\n' > constant/waveProperties
+expectError "unknown wave-maker patch" "waveProperties:" "patch" "flap" "valid: tank column"
+echo 'absorbingZones { end { type damper; x0 3; length 1; } }' > constant/waveProperties
+expectError "unknown absorbing zone" "waveProperties:" "type" "damper" "sponge"
+rm constant/waveProperties
 rm -rf 0
 expectError "no start time folder" "setupCase"
 echo "solverErrors: OK"

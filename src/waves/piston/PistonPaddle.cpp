@@ -27,6 +27,8 @@ PistonPaddle::PistonPaddle(const std::string& name, const Dictionary& d, const W
       maker_(makeMaker(d, ctx)),
       ramp_(waves::readRamp(d, maker_.target().parameters().period)) {
   patch_ = d.getWord("patch");
+  patchFile_ = d.file();
+  patchLine_ = d.lineOf("patch");
   absorb_ = d.getBoolOr("activeAbsorption", true);
   const auto& target = maker_.target().parameters();
   stillWaterLevel_ = d.getScalarOr("stillWaterLevel", target.depth);
@@ -55,8 +57,9 @@ void PistonPaddle::findPlates(const ParticleStore& ps) {
       order.push_back({std::stoi(n.substr(patch_.size() + 1)), g});
   }
   if (order.empty())
-    throw FatalError("wave maker '" + name() + "': no particle group '" + patch_ + "' (or " + patch_ +
-                     "_0, ...); groups: " + joinNames(ps.groupNames));
+    throw FatalIOError(patchFile_, patchLine_, "patch",
+                       "wave maker '" + name() + "': no particle group '" + patch_ + "' (or " + patch_ +
+                           "_0, ...); valid: " + joinNames(ps.groupNames));
   std::sort(order.begin(), order.end());
   for (const auto& [k, g] : order) plateOfGroup_[g] = plates++;
   const std::size_t P = std::size_t(plates);

@@ -45,7 +45,8 @@ class PistonPaddle final : public WaveMaker {
   WaveMakerContext ctx_;
   waves::PistonWaveMaker maker_;
   waves::Ramp ramp_;
-  std::string patch_;
+  std::string patch_, patchFile_;
+  int patchLine_ = 0;
   bool absorb_ = true;
   double stillWaterLevel_ = 0, driftTime_ = 0, gaugeOffset_ = 0, omegaOverM1_ = 0;
   bool located_ = false;
