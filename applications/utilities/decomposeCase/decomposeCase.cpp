@@ -2,10 +2,12 @@
 // `mpirun -np N wcsphSolver -parallel` (DESIGN §1, §6), as system/decomposeParDict says.
 // Each processor folder gets its particles (in their original order), the run state and the
 // subdomain boxes (uniform/decomposition). -dry-run reports load and halo size only.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <numeric>
 
 #include "core/ArgList.hpp"
 #include "core/Dictionary.hpp"
@@ -45,14 +47,29 @@ int run(const ArgList& args) {
     printDecompositionReport(std::cout, all, sub, owner, haloWidthEstimate(cd, all));
     dict.warnUnused(std::cerr);
     if (dry) continue;
-    const auto state = readRunState(dir);
+    // The particles in subdomain order (stable: each keeps its original order), once.
+    std::vector<std::uint32_t> order(all.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return owner[a] < owner[b]; });
+    ParticleStore sorted = all;
+    sorted.permute(order);
+    const std::string stateText = readRunState(dir) ? readFileText(dir / runStateFile) : "";
+    std::size_t begin = 0;
     for (int r = 0; r < sub.size(); ++r) {
-      std::vector<std::uint8_t> other(all.size());
-      for (std::size_t i = 0; i < all.size(); ++i) other[i] = owner[i] != r;
-      ParticleStore part = all;
-      part.eraseFlagged(other);
+      std::size_t end = begin;
+      while (end < sorted.size() && owner[order[end]] == r) ++end;
+      ParticleStore part;  // the metadata and fields of the case, particles [begin, end)
+      part.groupNames = all.groupNames;
+      part.dimension = all.dimension;
+      part.dx = all.dx;
+      part.h = all.h;
+      part.time = all.time;
+      part.timeIndex = all.timeIndex;
+      for (const auto& [name, v] : all.fields()) part.addField(name);
+      part.append(sorted, begin, end);
+      begin = end;
       TextFiles extra{{decompositionFile, sub.text()}};
-      if (state) extra.push_back({runStateFile, readFileText(dir / runStateFile)});
+      if (!stateText.empty()) extra.push_back({runStateFile, stateText});
       const fs::path procDir = cd.root() / ("processor" + std::to_string(r));
       fs::create_directories(procDir);
       writeTimeFolder(procDir / t.name, part, extra);
