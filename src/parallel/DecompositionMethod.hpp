@@ -7,6 +7,7 @@
 // decomposeParDict:
 //   numberOfSubdomains 4;
 //   method      slab;          // slab | rcb
+//   direction   x;             // slab: the axis it cuts along, x | y | z
 //   balance     particles;     // particles | work (fluid counts 1, boundary particles 0.4)
 //   rebalanceThreshold 1.2;    // wcsphSolver re-cuts when max/mean particles exceeds it (0: never)
 #include <memory>

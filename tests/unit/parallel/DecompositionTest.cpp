@@ -102,6 +102,27 @@ TEST(Decomposition, RcbAnyCountCutsLongestAxisAndTiles) {
   EXPECT_LT(s.boxes[0].upper[0], 1.0);  // first cut across x, the longest extent
 }
 
+TEST(Decomposition, SlabDirectionCutsAcrossTheChosenAxis) {
+  const ParticleStore ps = block(10, 30, 4, 0.01);  // 30 planes of 40 particles along y
+  const Subdomains s = decompose(dict("numberOfSubdomains 3; method slab; direction y;"), ps, 3, Communicator{});
+  ASSERT_EQ(s.size(), 3);
+  for (auto k : counts(ps, s)) EXPECT_EQ(k, ps.size() / 3);  // 10 planes each
+  EXPECT_NEAR(s.boxes[0].upper[1], 0.1, 0.01);
+  EXPECT_EQ(s.boxes[0].upper[0], unboundedCoordinate);  // no cut across x
+  try {
+    decompose(dict("numberOfSubdomains 2; method slab; direction w;"), ps, 3, Communicator{});
+    FAIL() << "no error";
+  } catch (const FatalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("direction"), std::string::npos) << m;
+    EXPECT_NE(m.find("x y z"), std::string::npos) << m;
+  }
+  ParticleStore flat = block(10, 1, 10, 0.01);
+  flat.dimension = 2;
+  EXPECT_THROW(decompose(dict("numberOfSubdomains 2; method slab; direction y;"), flat, 2, Communicator{}),
+               FatalError);
+}
+
 TEST(Decomposition, UnknownMethodListsValid) {
   const ParticleStore ps = block(4, 4, 4, 0.01);
   try {
