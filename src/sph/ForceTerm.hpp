@@ -1,7 +1,8 @@
 #pragma once
 // A further term of the momentum equation that a model adds after the pair loops of each
 // force evaluation (run-time chosen, called once per evaluation: the sponge layer of Eq.
-// 17-18). It sees the sorted store (owned particles, then ghosts with their owners' current
+// 17-18, the fictitious force of a moving tank's frame). `t` is the time the evaluation
+// stands for (the step's start, or its middle for the symplectic scheme's second). It sees the sorted store (owned particles, then ghosts with their owners' current
 // state) and the cell list, and adds to the accelerations of owned fluid particles.
 #include "particles/ParticleStore.hpp"
 #include "sph/CellList.hpp"
@@ -12,7 +13,7 @@ namespace sph {
 class ForceTerm {
  public:
   virtual ~ForceTerm() = default;
-  virtual void add(const ParticleStore& ps, const CellList& cells, Rates& rates) = 0;
+  virtual void add(const ParticleStore& ps, const CellList& cells, Rates& rates, double t) = 0;
 };
 
 }  // namespace sph

@@ -125,7 +125,7 @@ void Scheme::ensureNeighbours(ParticleStore& ps, double extra, bool stepStart) {
   timings_.neighbourSearch += seconds(t0, Clock::now());
 }
 
-ForceStats Scheme::evaluateForces(ParticleStore& ps) {
+ForceStats Scheme::evaluateForces(ParticleStore& ps, double t) {
   ensureNeighbours(ps, 0.0, true);
   if (halo_) {
     const auto t0 = Clock::now();
@@ -135,7 +135,7 @@ ForceStats Scheme::evaluateForces(ParticleStore& ps) {
   const double commBefore = halo_ ? halo_->seconds() : 0;
   const auto t0 = Clock::now();
   const ForceStats st = forces_->compute(ps, cells_, rates_, halo_);
-  for (ForceTerm* term : terms_) term->add(ps, cells_, rates_);
+  for (ForceTerm* term : terms_) term->add(ps, cells_, rates_, t);
   const double comm = halo_ ? halo_->seconds() - commBefore : 0;
   timings_.forces += seconds(t0, Clock::now()) - comm;
   timings_.communication += comm;
@@ -299,8 +299,9 @@ double Scheme::step(ParticleStore& ps, double t, double dt) {
   dtLast_ = dt;
   int evaluation = 0;
   integrator_->step(ps, rates_, dt, [&](double extra) {
+    const double te = t + integrator_->evaluationTime(evaluation, dt);
     ensureNeighbours(ps, extra, evaluation++ == 0);
-    limit = std::min(limit, deltaTLimit(evaluateForces(ps)));
+    limit = std::min(limit, deltaTLimit(evaluateForces(ps, te)));
   });
   const std::size_t bad = checkState(ps);  // also fluid pressure from density
   double disp = integrator_->stepDisplacement();

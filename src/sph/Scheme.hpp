@@ -89,8 +89,9 @@ class Scheme {
   // Halo width: kernel support plus the cell list's skin.
   double haloWidth() const { return 2.0 * prm_.h + prm_.skin; }
 
-  // One force evaluation of the current state (re-sorting if needed): for tests, benchmarks.
-  ForceStats evaluateForces(ParticleStore& ps);
+  // One force evaluation of the current state (re-sorting if needed), the added terms taken at
+  // time t: for tests, benchmarks.
+  ForceStats evaluateForces(ParticleStore& ps, double t = 0);
   // The dt limit implied by one evaluation's reductions.
   double deltaTLimit(const ForceStats& st) const;
 

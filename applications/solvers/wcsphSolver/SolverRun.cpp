@@ -27,6 +27,7 @@
 #include "sph/ReadSchemeSettings.hpp"
 #include "sph/Scheme.hpp"
 #include "waves/WaveMaker.hpp"
+#include "motion/TankMotion.hpp"
 #include "waves/sponge/SpongeLayer.hpp"
 
 namespace sph {
@@ -90,13 +91,24 @@ void printScheme(const SchemeSettings& s, std::size_t n, std::size_t nFluid, con
             << (std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "default") << ")\n";
 }
 
+// The stable time step the scheme asked for (before clipping to write times), over the run.
+struct DeltaTRange {
+  double smallest = INFINITY, largest = 0, tSmallest = 0;
+  void add(double dt, double t) {
+    if (dt < smallest) smallest = dt, tSmallest = t;
+    largest = std::max(largest, dt);
+  }
+};
+
 void printReport(const SchemeTimings& t, double wall, double output, double functions, std::size_t n,
-                 std::size_t removed, const Communicator& comm, const HaloExchange* halo) {
+                 std::size_t removed, const DeltaTRange& dts, const Communicator& comm, const HaloExchange* halo) {
   std::cout << "\nEnd of run: " << t.steps << " steps in " << formatDuration(wall) << " ("
             << std::setprecision(4) << wall << " s wall), " << n << " particles";
   if (removed) std::cout << ", " << removed << " fluid particles removed outside the domain";
   std::cout << "\n";
   if (t.steps == 0) return;
+  std::cout << "  deltaT from the stability limits: smallest " << std::setprecision(4) << dts.smallest
+            << " s (at t = " << dts.tSmallest << " s), largest " << dts.largest << " s\n";
   const double particleSteps = double(comm.sum(t.particleSteps));
   const double perPS = particleSteps > 0 ? 1e9 * wall / particleSteps : 0;
   std::cout << "  " << std::setprecision(4) << perPS << " ns per particle per step (whole loop; scheme alone "
@@ -228,6 +240,15 @@ int runSolver(const ArgList& args, const Communicator& comm) {
       std::cout << "Sponge layer from x = " << z->x0() << " m over " << z->length() << " m (alpha "
                 << z->alpha() << ")\n";
   }
+  // A moving tank (constant/motionProperties), solved in its frame.
+  std::unique_ptr<TankMotion> tankMotion;
+  std::optional<Dictionary> motionDict;
+  if (fs::exists(cd.constant("motionProperties"))) {
+    motionDict = Dictionary::read(cd.constant("motionProperties"));
+    tankMotion = TankMotion::read(*motionDict, s.dimension);
+    scheme->addForceTerm(tankMotion.get());
+    std::cout << tankMotion->describe() << "\n";
+  }
   printScheme(s, comm.sum(ps.size()), comm.sum(ps.count(ParticleType::fluid)), comm);
   scheme->initialise(ps);
 
@@ -240,6 +261,7 @@ int runSolver(const ArgList& args, const Communicator& comm) {
   control.warnUnused(std::cerr);
   physDict.warnUnused(std::cerr);
   if (waveDict) waveDict->warnUnused(std::cerr);
+  if (motionDict) motionDict->warnUnused(std::cerr);
   sphDict.warnUnused(std::cerr);
 
   tc.setCurrentTime(t);
@@ -280,6 +302,7 @@ int runSolver(const ArgList& args, const Communicator& comm) {
   const auto loopStart = Clock::now();
   auto lastReRead = loopStart;
   bool stopped = false;
+  DeltaTRange dts;
   while (tc.running(t)) {
     // Decisions every process must take together: stop on a signal, re-read controlDict.
     double flags[2] = {stopRequested() ? 1.0 : 0.0,
@@ -322,6 +345,7 @@ int runSolver(const ArgList& args, const Communicator& comm) {
       if (tc.reReadIfModified(controlPath)) std::cout << "Re-read " << controlPath.string() << std::endl;
     }
     dt = next;
+    dts.add(next, t);
     double due = tc.writeDue(t, index, since(loopStart)) || !tc.running(t) ? 1.0 : 0.0;
     comm.maxAll(&due, 1);  // a clock-time schedule: process 0's clock decides for all
     if (due > 0) write(dt);
@@ -331,7 +355,7 @@ int runSolver(const ArgList& args, const Communicator& comm) {
   for (auto& f : functions) f->finish();
   progress.update(std::cout, t, long(index), dt, true);
   printReport(scheme->timings(), since(loopStart), outputSeconds, functionSeconds, comm.sum(ps.owned()),
-              state.removedParticles, comm, halo.get());
+              state.removedParticles, dts, comm, halo.get());
   std::cout << "Finished in " << formatDuration(since(tStart)) << (stopped ? " (stopped by signal)" : "")
             << std::endl;
   return 0;

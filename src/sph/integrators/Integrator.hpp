@@ -37,6 +37,8 @@ class Integrator {
   // Keeps scratch arrays in step with the store: after a re-sort, after an erase.
   virtual void reorder(const CellList& cells) = 0;
   virtual void erase(const std::vector<std::uint8_t>& flags) = 0;
+  // The time of evaluation k (0, 1, ...) of a step, from the step's start.
+  virtual double evaluationTime(int k, double dt) const = 0;
   // max over particles of |r^{n+1} - r^n| in the last step.
   double stepDisplacement() const { return stepDisplacement_; }
 

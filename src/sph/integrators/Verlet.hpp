@@ -12,6 +12,7 @@ class Verlet final : public Integrator {
  public:
   Verlet(double rho0, int verletSteps) : Integrator(rho0), verletSteps_(verletSteps) {}
   const char* name() const override { return "verlet"; }
+  double evaluationTime(int, double) const override { return 0.0; }
   void reset(const ParticleStore& ps) override;
   void step(ParticleStore& ps, Rates& rates, double dt, const Evaluate& evaluate) override;
   void restore(ParticleStore& ps) const override;

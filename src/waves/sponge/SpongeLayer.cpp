@@ -15,7 +15,7 @@ SpongeLayer::SpongeLayer(const Dictionary& d, double h, double c0, int dimension
   if (!(alpha_ >= 0)) d.error("alpha", "expected alpha >= 0 (the paper's 0.6)");
 }
 
-void SpongeLayer::add(const ParticleStore& ps, const CellList& cells, Rates& rates) {
+void SpongeLayer::add(const ParticleStore& ps, const CellList& cells, Rates& rates, double /*t*/) {
   if (dimension_ == 2)
     addDim<2>(ps, cells, rates);
   else

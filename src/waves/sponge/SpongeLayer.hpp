@@ -16,7 +16,7 @@ namespace sph {
 class SpongeLayer final : public ForceTerm {
  public:
   SpongeLayer(const Dictionary& dict, double h, double c0, int dimension);
-  void add(const ParticleStore& ps, const CellList& cells, Rates& rates) override;
+  void add(const ParticleStore& ps, const CellList& cells, Rates& rates, double t) override;
   double x0() const { return x0_; }
   double length() const { return length_; }
   double alpha() const { return alpha_; }

@@ -13,6 +13,7 @@ import sys
 
 import numpy as np
 
+import metrics
 import particles
 
 ap = argparse.ArgumentParser()
@@ -23,6 +24,7 @@ ap.add_argument("--height", type=float, default=3.0, help="tank height (inner) [
 ap.add_argument("--g", type=float, default=9.81)
 ap.add_argument("--tol", type=float, default=0.05, help="mean relative error allowed")
 ap.add_argument("--plot", default=None)
+ap.add_argument("--json", default=None, help="write the figures to this JSON file (bin/validate)")
 ap.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data",
                                                "dambreak2d", "martin_moyce_1952_a2.25in_n2_2.dat"))
 a = ap.parse_args()
@@ -87,4 +89,6 @@ if a.plot:
     fig.tight_layout()
     fig.savefig(a.plot, dpi=120)
     print(f"  plot: {a.plot}")
+metrics.save(a.json, frontError=mean, frontErrorKO=float(np.mean(np.abs(koErr))) if ko is not None and koErr else None,
+             wallEscapes=escaped, fluidCountKept=countOk, ok=bool(ok))
 sys.exit(0 if ok else 1)

@@ -11,10 +11,12 @@ import sys
 
 import numpy as np
 
+import metrics
 import particles
 
 ap = argparse.ArgumentParser()
 ap.add_argument("case")
+ap.add_argument("--json", default=None, help="write the figures to this JSON file (bin/validate)")
 ap.add_argument("depth", type=float)
 ap.add_argument("--time", default=None)
 ap.add_argument("--xmax", type=float, required=True)
@@ -56,4 +58,6 @@ for name, value, tol in checks:
     good = value <= tol
     ok &= good
     print(f"  {name:40s} {value:10.4g}  (tolerance {tol:g})  {'ok' if good else 'FAILED'}")
+metrics.save(a.json, time=float(t), bottomPressureError=checks[0][1], pressureRmsError=checks[1][1],
+             maxSpeed=checks[2][1], outsideTank=int(checks[3][1]), ok=bool(ok))
 sys.exit(0 if ok else 1)

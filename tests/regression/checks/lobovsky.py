@@ -25,9 +25,12 @@ import sys
 
 import numpy as np
 
+import metrics
+
 here = os.path.dirname(os.path.abspath(__file__))
 ap = argparse.ArgumentParser()
 ap.add_argument("case")
+ap.add_argument("--json", default=None, help="write the figures to this JSON file (bin/validate)")
 ap.add_argument("--H", type=float, default=0.3, help="water column height [m]")
 ap.add_argument("--g", type=float, default=9.81)
 ap.add_argument("--rho", type=float, default=1000.0)
@@ -153,4 +156,5 @@ if a.plot:
     fig.tight_layout()
     fig.savefig(a.plot, dpi=120)
     print(f"  plot: {a.plot}")
+metrics.save(a.json, peakTimeError=float(errPeak), meanPressureError=float(errMean), ok=bool(ok))
 sys.exit(0 if ok else 1)

@@ -13,6 +13,8 @@ import sys
 
 import numpy as np
 
+import metrics
+
 g = 9.81
 
 
@@ -61,6 +63,7 @@ def main():
     ap.add_argument("--sponge-tol", type=float, default=0.10)
     ap.add_argument("--kr-tol", type=float, default=0.05)
     ap.add_argument("--probe-tol", type=float, default=0.10)
+    ap.add_argument("--json", default=None, help="write the figures to this JSON file (bin/validate)")
     a = ap.parse_args()
     k = wavenumber(a.T, a.d)
     L, w = 2 * math.pi / k, 2 * math.pi / a.T
@@ -75,6 +78,7 @@ def main():
     t1 = a.t1 if a.t1 else t[-1]
     print("L = %.4f m, c_g = %.4f m/s, window per gauge from ramp + x/c_g + T to %.2f s" % (L, cg, t1))
     ok = True
+    figures = {}
     rows, fit = [], []
     for i, x in enumerate(xs):
         t0 = a.ramp + x / cg + a.T
@@ -122,6 +126,7 @@ def main():
             print("reflection K_R at x = 4-4.6 m (window %.1f-%.1f s): %s" % (rr[-1, 1], rr[-1, 2],
                   " ".join("%.3f" % v for v in kr)))
             ok &= bool(np.all(kr <= a.kr_tol))
+            figures["reflection"] = float(np.max(kr))
     pf = latest(a.case, "probes", "p.dat")
     if pf:
         P = np.loadtxt(pf, comments="#")
@@ -151,6 +156,13 @@ def main():
             print("probe z = %.2f m: pressure amplitude %.1f Pa (theory %.1f, %+.1f %%), u amplitude %.4f m/s "
                   "(theory %.4f, %+.1f %%)" % (z, pm, p_amp, 100 * (pm / p_amp - 1), um, u_amp, 100 * (um / u_amp - 1)))
             ok &= abs(pm / p_amp - 1) <= a.probe_tol and abs(um / u_amp - 1) <= a.probe_tol
+            figures["pressureError%d" % j] = float(pm / p_amp - 1)
+            figures["velocityError%d" % j] = float(um / u_amp - 1)
+    steady = [Hm / a.H - 1 for x, Hm, _, _ in rows if a.xmin <= x <= a.xmax]
+    metrics.save(a.json, heightErrorMax=float(max(abs(e) for e in steady)), heightErrorMean=float(np.mean(steady)),
+                 rmsMisfit=float(rms / a.H), decayPerWavelength=float(decay / 100),
+                 driftMax=float(max(abs(m) for x, _, m, _ in rows if a.xmin <= x <= a.xmax) / a.H),
+                 spongeHeight=float(sponge[0] / a.H) if sponge else None, ok=bool(ok), **figures)
     print("regular waves:", "ok" if ok else "FAIL")
     return 0 if ok else 1
 

@@ -12,8 +12,11 @@ import sys
 
 import numpy as np
 
+import metrics
+
 ap = argparse.ArgumentParser()
 ap.add_argument("case")
+ap.add_argument("--json", default=None, help="write the figures to this JSON file (bin/validate)")
 ap.add_argument("--end", type=float, default=2.0)
 ap.add_argument("--plot", default=None)
 ap.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data",
@@ -32,10 +35,13 @@ simH = {"H2 (x = 0.992 m)": sim[:, 2], "H4 (x = 2.638 m)": sim[:, 4]}
 tEnd = sim[-1, 0]
 print(f"SPHERIC Test 2, {a.case}: simulated to t = {tEnd:.3f} s")
 window = (exp[:, 0] <= min(tEnd, a.end))
+figures = {}
 for name in expH:
     e = expH[name][window]
     s = np.interp(exp[window, 0], sim[:, 0], simH[name])
     rms = np.sqrt(np.mean((s - e) ** 2))
+    figures[name.split()[0] + "Rms"] = float(rms)
+    figures[name.split()[0] + "MeanError"] = float(s.mean() / e.mean() - 1)
     print(f"  {name}: RMS difference {rms:.4f} m over 0..{min(tEnd, a.end):g} s; mean height sim {s.mean():.4f} m,"
           f" experiment {e.mean():.4f} m; max sim {s.max():.3f}, experiment {e.max():.3f} m")
 arr = lambda t, h: t[np.argmax(h > 0.02)] if np.any(h > 0.02) else float("nan")
@@ -58,4 +64,5 @@ if a.plot:
     print(f"  plot: {a.plot}")
 ok = tEnd >= a.end - 1e-6
 print("  reached the end time" if ok else f"  FAILED: stopped at {tEnd} s before {a.end} s")
+metrics.save(a.json, tEnd=float(tEnd), ok=bool(ok), **figures)
 sys.exit(0 if ok else 1)

@@ -39,7 +39,7 @@ SpongeLayer sponge() {
 TEST(SpongeLayer, DissipatesApproachingPairsInside) {
   auto s = sponge();
   Pair p(10.5, 0.1);
-  s.add(p.ps, p.cells, p.rates);
+  s.add(p.ps, p.cells, p.rates, 0.0);
   EXPECT_LT(p.power(), 0);
   // Nearly equal and opposite: the coefficients of the two differ by dx/(x - x0) = 0.7 %.
   EXPECT_NEAR(double(p.rates.ax[0]) + double(p.rates.ax[1]), 0.0, 0.01 * std::abs(double(p.rates.ax[0])));
@@ -48,19 +48,19 @@ TEST(SpongeLayer, DissipatesApproachingPairsInside) {
 TEST(SpongeLayer, NothingOutsideOrForRecedingPairs) {
   auto s = sponge();
   Pair outside(8.5, 0.1);
-  s.add(outside.ps, outside.cells, outside.rates);
+  s.add(outside.ps, outside.cells, outside.rates, 0.0);
   EXPECT_EQ(outside.rates.ax[0], 0);
   EXPECT_EQ(outside.rates.ax[1], 0);
   Pair receding(10.5, -0.1);
-  s.add(receding.ps, receding.cells, receding.rates);
+  s.add(receding.ps, receding.cells, receding.rates, 0.0);
   EXPECT_EQ(receding.rates.ax[0], 0);
 }
 
 TEST(SpongeLayer, GrowsLinearlyIntoTheZone) {
   auto s = sponge();
   Pair a(9.5, 0.1), b(10.5, 0.1);
-  s.add(a.ps, a.cells, a.rates);
-  s.add(b.ps, b.cells, b.rates);
+  s.add(a.ps, a.cells, a.rates, 0.0);
+  s.add(b.ps, b.cells, b.rates, 0.0);
   // Coefficients (x - x0)/Ls at the first particle: 0.5/3 and 1.5/3.
   EXPECT_NEAR(double(b.rates.ax[0]) / a.rates.ax[0], 3.0, 1e-9);
 }

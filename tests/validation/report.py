@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""bin/validate's report (issue 8): DIR/report.md from every DIR/<case>/<run>/metrics.json,
+with, per case, the error against theory or experiment, the cost (particles, steps, wall
+time, ns per particle per step) and the stability figures of each run, its plots, and one
+speed-versus-error plot (DIR/<case>/speedError.png: the error against wall time over the
+resolutions and models run)."""
+import argparse
+import glob
+import json
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+# Per case: title, what it is compared with, the error plotted (key, label, scale), the table's
+# error columns (key, header, format), and the plot files a run may have.
+CASES = {
+    "hydrostaticTank2D": dict(
+        title="Still water, 2D tank (depth 0.4 m)", against="hydrostatics, p = rho0 g (depth - z)",
+        error=("pressureRmsError", "pressure RMS error / (rho0 g depth)", 1),
+        columns=[("bottomPressureError", "bottom p error", "{:.2%}"), ("pressureRmsError", "p RMS error", "{:.2%}"),
+                 ("maxSpeed", "max speed / sqrt(g d)", "{:.2%}")]),
+    "damBreak2D": dict(
+        title="Dam break 2D (column 1 x 2 m, tank 4 m)", against="Martin & Moyce (1952), a = 2.25 in, n^2 = 2",
+        error=("frontError", "front x/a, mean relative error", 1),
+        columns=[("frontError", "front error (M&M)", "{:.1%}"), ("frontErrorKO", "front error (K&O)", "{:.1%}")],
+        plots=["front.png"]),
+    "damBreakLobovsky2D": dict(
+        title="Dam break, Lobovsky et al. 2014 (H = 0.3 m)", against="the experiment's sensor 1",
+        error=("meanPressureError", "mean p, t sqrt(g/H) = 3-6, relative error", 1),
+        columns=[("peakTimeError", "first peak time", "{:+.1%}"), ("meanPressureError", "mean p 3-6", "{:+.1%}")],
+        plots=["pressure.png"]),
+    "regularWaves2D": dict(
+        title="Regular waves, 2D flume (H 0.12 m, T 1.2 s, d 0.5 m)", against="Stokes 2nd order",
+        error=("rmsMisfit", "RMS misfit to Stokes 2nd order / H", 1),
+        columns=[("heightErrorMean", "mean H error", "{:+.1%}"), ("heightErrorMax", "worst H error", "{:.1%}"),
+                 ("rmsMisfit", "RMS / H", "{:.1%}"), ("decayPerWavelength", "decay per L", "{:.2%}"),
+                 ("driftMax", "level drift / H", "{:.2%}"), ("reflection", "K_R", "{:.3f}"),
+                 ("spongeHeight", "H in sponge / H", "{:.1%}")]),
+    "regularWaves2D-models": dict(
+        title="Regular waves, 2D flume: models", against="Stokes 2nd order",
+        error=("rmsMisfit", "RMS misfit to Stokes 2nd order / H", 1),
+        columns=[("heightErrorMean", "mean H error", "{:+.1%}"), ("rmsMisfit", "RMS / H", "{:.1%}"),
+                 ("decayPerWavelength", "decay per L", "{:.2%}"), ("reflection", "K_R", "{:.3f}"),
+                 ("velocityError1", "u amp. z = 0.25", "{:+.1%}")]),
+    "damBreak3D": dict(
+        title="SPHERIC Test 2 (3D dam break on a box)", against="MARIN's experiment, gauges H2 and H4",
+        error=("H2Rms", "H2 water height RMS difference [m]", 1),
+        columns=[("H2Rms", "H2 RMS [m]", "{:.4f}"), ("H4Rms", "H4 RMS [m]", "{:.4f}"),
+                 ("H2MeanError", "H2 mean", "{:+.1%}"), ("H4MeanError", "H4 mean", "{:+.1%}")],
+        plots=["waterLevel.png"]),
+    "sloshingTank2D": dict(
+        title="Violent sloshing: a 2D tank swayed at resonance (stability)", against="stability only",
+        error=(None, "", 1), columns=[]),
+}
+ORDER = list(CASES)
+
+
+def fmt(v, f):
+    if v is None:
+        return "-"
+    try:
+        return f.format(v)
+    except (ValueError, TypeError):
+        return str(v)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("dir")
+    ap.add_argument("--level", default="")
+    a = ap.parse_args()
+    runs = {}
+    for f in sorted(glob.glob(os.path.join(a.dir, "*", "*", "metrics.json"))):
+        with open(f) as h:
+            m = json.load(h)
+        m["dir"] = os.path.relpath(os.path.dirname(f), a.dir)
+        runs.setdefault(m.get("case", m["dir"].split("/")[0]), []).append(m)
+    out = ["# Validation report" + (" (%s)" % a.level if a.level else ""), "",
+           "Written by `bin/validate --%s` (tests/validation/report.py). Per case: the error against" % (a.level or "..."),
+           "theory or experiment, the cost and the stability of each run, and the speed-versus-error plot",
+           "(error against wall time across the resolutions and models run): the guide to choosing dx and",
+           "models. Wall times are of this machine (2 vCPUs, shared); ns/particle/step is the solver's.", ""]
+    for case in sorted(runs, key=lambda c: ORDER.index(c) if c in ORDER else len(ORDER)):
+        spec = CASES.get(case, dict(title=case, against="", error=(None, "", 1), columns=[]))
+        rs = sorted(runs[case], key=lambda m: m.get("wallSeconds", 0))
+        out += ["## " + spec["title"], "", "Against: " + spec["against"] + ".", ""]
+        head = ["run", "dx", "particles", "steps", "wall [s]", "ns/p/step"] + [c[1] for c in spec["columns"]] + ["ok"]
+        out += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        for m in rs:
+            row = [m.get("label", m["dir"]), fmt(m.get("dx"), "{:g}"), fmt(m.get("particles"), "{:d}"),
+                   fmt(m.get("steps"), "{:d}"), fmt(m.get("wallSeconds"), "{:.0f}"), fmt(m.get("nsPerParticleStep"), "{:.0f}")]
+            row += [fmt(m.get(k), f) for k, _, f in spec["columns"]]
+            row += ["yes" if m.get("ok") else "no"]
+            out.append("| " + " | ".join(row) + " |")
+        out += ["", "Stability and conservation (first to last time folder):", "",
+                "| run | finished | fluid lost | wall crossings | mass change | energy change / (M g H) | smallest dt [s] | scheme |",
+                "|---|---|---|---|---|---|---|---|"]
+        for m in rs:
+            out.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                m.get("label"), "blow-up" if m.get("blowUp") else ("yes" if m.get("finished") else "no"),
+                fmt(m.get("removed"), "{:d}"), fmt(m.get("wallCrossings"), "{:d}"), fmt(m.get("massChange"), "{:.1e}"),
+                fmt(m.get("energyChange"), "{:+.2e}"), fmt(m.get("dtSmallest"), "{:.3g}"),
+                m.get("scheme", "").split(",")[0]))
+        key, label, scale = spec["error"]
+        pts = [(m["wallSeconds"], abs(m[key]) * scale, m.get("label")) for m in rs
+               if key and m.get(key) is not None and m.get("wallSeconds")]
+        if pts:
+            fig, ax = plt.subplots(figsize=(6, 4))
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o")
+            for x, y, t in pts:
+                ax.annotate(t, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
+            ax.set_xlabel("wall time [s] (2 vCPUs)")
+            ax.set_ylabel(label)
+            ax.set_title(spec["title"], fontsize=9)
+            ax.grid(alpha=0.3, which="both")
+            fig.tight_layout()
+            png = os.path.join(a.dir, case, "speedError.png")
+            fig.savefig(png, dpi=110)
+            plt.close(fig)
+            out += ["", "![speed against error](%s)" % os.path.relpath(png, a.dir)]
+        for m in rs:
+            for p in spec.get("plots", []):
+                if os.path.exists(os.path.join(a.dir, m["dir"], p)):
+                    out += ["", "%s: ![%s](%s/%s)" % (m.get("label"), p, m["dir"], p)]
+        out.append("")
+    with open(os.path.join(a.dir, "report.md"), "w") as f:
+        f.write("\n".join(out) + "\n")
+    print("validate: report in %s" % os.path.join(a.dir, "report.md"))
+
+
+if __name__ == "__main__":
+    main()

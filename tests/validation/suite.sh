@@ -1,0 +1,165 @@
+# The validation ladder (issue 8), sourced by bin/validate for --quick, --standard and --full:
+# each case over resolutions (and model choices where they matter), every run in
+# $out/<case>/<label>/case with its figures in $out/<case>/<label>/metrics.json, then
+# tests/validation/report.py writes $out/report.md with the tables and the speed-versus-error
+# plots. A run whose metrics.json exists is not run again (delete it to redo).
+#   quick     CI: coarse, short; the error bounds checked are the quick ones (below)
+#   standard  a workstation evening: the tutorials' resolutions and one finer or coarser
+#   full      the paper's resolutions; long (days on 2 cores): see docs/validation.md
+
+threads="${SPH_VALIDATION_THREADS:-$(nproc)}"
+suiteFailed=0
+
+# setModels VISCOSITY DIFFUSION CORRECTION TURBULENCE: the scheme of constant/sphProperties.
+setModels() {
+  local f=constant/sphProperties
+  if [ "$1" = laminar ]; then
+    sed -i '/^viscosity/,/^}/{s/type .*/type        laminar;/;/alpha/d}' $f
+  fi
+  sed -i "/^densityDiffusion/,/^}/s/type .*/type        $2;/" $f
+  sed -i '/^kernelCorrection/d;/^turbulence/d' $f
+  [ "$3" = none ] || echo "kernelCorrection $3;" >> $f
+  [ "$4" = none ] || echo "turbulence $4;" >> $f
+}
+
+# run CASE LABEL TUTORIAL COMMAND...: a fresh copy of the tutorial, the commands (setKey ...,
+# setModels ...) applied in it, setupCase and the solver on $threads threads, the run's cost
+# and stability figures. Leaves the shell in the case folder; returns 1 if nothing to do.
+run() {
+  local name=$1 label=$2 tut=$3 dir="$out/$1/$2"
+  shift 3
+  if [ -f "$dir/metrics.json" ]; then
+    echo "validate: $name/$label done before (delete $dir/metrics.json to redo)"
+    return 1
+  fi
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  cp -r "$root/tutorials/$tut" "$dir/case"
+  cd "$dir/case" || exit 1
+  local op
+  for op in "$@"; do eval "$op"; done
+  echo "validate: $name/$label ($(date +%H:%M:%S))"
+  setupCase > log.setupCase 2>&1 || { tail -3 log.setupCase; suiteFailed=1; }
+  OMP_NUM_THREADS=$threads wcsphSolver > log.wcsphSolver 2>&1 || { tail -3 log.wcsphSolver; suiteFailed=1; }
+  $PY "$checks/runSummary.py" . --every 4 --json ../metrics.json > ../summary.txt
+  $PY - ../metrics.json "$name" "$label" "$(sed -n 's/^dx *\([0-9.e-]*\);.*/\1/p' system/setupDict)" \
+    "$(grep -m1 '^Scheme:' log.wcsphSolver | sed 's/^Scheme: //')" <<'P'
+import sys
+sys.path.insert(0, __import__("os").environ["checks"])
+import metrics
+metrics.save(sys.argv[1], case=sys.argv[2], label=sys.argv[3], dx=float(sys.argv[4]), scheme=sys.argv[5])
+P
+  return 0
+}
+
+# check COMMAND...: a check script's verdict counts against the suite (quick bounds in CI).
+check() { "$@" >> ../check.txt 2>&1 || { tail -5 ../check.txt; suiteFailed=1; }; }
+
+hydrostaticLadder() {  # DX END...
+  local end=$1
+  shift
+  for dx in "$@"; do
+    run hydrostaticTank2D "dx$dx-${end}s" hydrostaticTank2D "setKey system/setupDict dx $dx" \
+      "setKey system/controlDict endTime $end" "setKey system/controlDict writeInterval $end" || continue
+    check $PY "$checks/hydrostatic.py" . 0.4 --xmax 1 --json ../metrics.json $hydrostaticTol
+  done
+}
+
+damBreakLadder() {  # DX...
+  for dx in "$@"; do
+    run damBreak2D "dx$dx" damBreak2D "setKey system/setupDict dx $dx" "setKey system/controlDict endTime 0.7" \
+      "setKey system/controlDict writeInterval 0.01" || continue
+    check $PY "$checks/damBreakFront.py" . --a 1 --length 4 --tol "$frontTol" --json ../metrics.json --plot ../front.png
+  done
+}
+
+lobovskyLadder() {  # DX...
+  for dx in "$@"; do
+    run damBreakLobovsky2D "dx$dx" damBreakLobovsky2D "setKey system/setupDict dx $dx" \
+      "setKey system/controlDict endTime 1.1" "setKey system/controlDict writeInterval 0.1" || continue
+    check $PY "$checks/lobovsky.py" . --json ../metrics.json --plot ../pressure.png $lobovskyTol
+  done
+}
+
+wavesLadder() {  # END DX...: regular waves, window from 8 s (quick) or 10 s to END
+  local end=$1 from=10
+  shift
+  [ "$end" -lt 20 ] && from=8
+  for dx in "$@"; do
+    run regularWaves2D "dx$dx-${end}s" regularWaves2D "setKey system/setupDict dx $dx" \
+      "setKey system/controlDict endTime $end" "sed -i 's/window          (10 20);/window          ($from $end);/' system/controlDict" ||
+      continue
+    check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
+  done
+}
+
+wavesModels() {  # DX END: the models' table of issue 6 (error and cost with each switched on)
+  local dx=$1 end=$2 v
+  for v in "artificial Fourtakas none none" "laminar Fourtakas none none" "laminar none CSPM none" \
+    "laminar Fourtakas none SPS" "laminar none CSPM SPS" "laminar Fourtakas CSPM SPS"; do
+    set -- $v
+    run regularWaves2D-models "dx$dx-$1-$2-$3-$4" regularWaves2D "setKey system/setupDict dx $dx" \
+      "setKey system/controlDict endTime $end" "setModels $v" || continue
+    check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
+  done
+}
+
+sphericLadder() {  # END DX...
+  local end=$1
+  shift
+  for dx in "$@"; do
+    run damBreak3D "dx$dx-${end}s" damBreak3D "setKey system/setupDict dx $dx" "setKey system/controlDict endTime $end" \
+      "setKey system/controlDict writeInterval 0.1" || continue
+    check $PY "$checks/spheric.py" . --end "$end" --json ../metrics.json --plot ../waterLevel.png
+  done
+}
+
+# stability RUN-NAME TUTORIAL END DX: a hard case run to its end; the check is that it finished
+# without blow-up, lost no fluid particle and let none through a wall (runSummary --stable).
+stability() {
+  run "$1" "dx$4-${3}s" "$2" "setKey system/setupDict dx $4" "setKey system/controlDict endTime $3" || return 0
+  check $PY "$checks/runSummary.py" . --every 4 --stable --json ../metrics.json
+}
+
+suite() {
+  local level=$1
+  mkdir -p "$out"
+  export checks
+  case $level in
+    quick)  # bounds for these coarse resolutions (the issues' targets are for the finer ones)
+      hydrostaticTol="--tol-bottom 0.03 --tol-rms 0.03 --tol-speed 0.02"
+      frontTol=0.25
+      lobovskyTol="--tol-peak 0.1 --tol-mean 0.3"
+      wavesTol="--xmax 6 --height-tol 0.35 --rms-tol 0.2 --drift-tol 0.08 --kr-tol 0.15 --probe-tol 0.4 --sponge-tol 1"
+      hydrostaticLadder 2 0.02 0.01
+      damBreakLadder 0.04 0.02
+      lobovskyLadder 0.015 0.01
+      wavesLadder 12 0.05 0.04
+      sphericLadder 0.6 0.08
+      stability sloshingTank2D sloshingTank2D 4 0.02
+      ;;
+    standard | full)  # the issues' own targets are checked (and reported) as they are
+      hydrostaticTol="" frontTol=0.05 lobovskyTol="" wavesTol=""
+      hydrostaticLadder 5 0.02 0.01 0.005
+      hydrostaticLadder 100 0.01
+      damBreakLadder 0.02 0.01 0.005
+      lobovskyLadder 0.0075 0.005 0.003
+      wavesLadder 20 0.03 0.02 0.012
+      wavesModels 0.02 20
+      wavesLadder 60 0.02
+      sphericLadder 2 0.0367 0.0275 0.0183
+      sphericLadder 6 0.0275
+      stability sloshingTank2D sloshingTank2D 10 0.01
+      stability sloshingTank2D sloshingTank2D 10 0.005
+      if [ "$level" = full ]; then
+        damBreakLadder 0.0025
+        lobovskyLadder 0.002
+        wavesLadder 20 0.006
+        sphericLadder 2 0.0092
+      fi
+      ;;
+  esac
+  cd "$root" || exit 1
+  $PY "$root/tests/validation/report.py" "$out" --level "$level"
+  return $suiteFailed
+}
