@@ -21,4 +21,12 @@ foreach(script ${REGRESSION_SCRIPTS})
     TIMEOUT 900)
 endforeach()
 
+# The validation suite's quick level (issue 8): coarse ladders of every case, loose bounds,
+# the report with its plots in the build folder.
+add_test(NAME validation.quick COMMAND bash -c "rm -rf '${CMAKE_BINARY_DIR}/validation-quick' && \
+  '${PROJECT_SOURCE_DIR}/bin/validate' --quick --output '${CMAKE_BINARY_DIR}/validation-quick'")
+set_tests_properties(validation.quick PROPERTIES
+  ENVIRONMENT "SPH_BUILD_DIR=${CMAKE_BINARY_DIR};SPH_VALIDATION_DIR=${CMAKE_BINARY_DIR}/validation-quick"
+  TIMEOUT 1200)
+
 add_subdirectory(mpi)

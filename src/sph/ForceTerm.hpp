@@ -2,8 +2,9 @@
 // A further term of the momentum equation that a model adds after the pair loops of each
 // force evaluation (run-time chosen, called once per evaluation: the sponge layer of Eq.
 // 17-18, the fictitious force of a moving tank's frame). `t` is the time the evaluation
-// stands for (the step's start, or its middle for the symplectic scheme's second). It sees the sorted store (owned particles, then ghosts with their owners' current
-// state) and the cell list, and adds to the accelerations of owned fluid particles.
+// stands for (the step's start, or its middle for the symplectic scheme's second). It sees the sorted store
+// (owned particles, then ghosts with their owners' current state) and the cell list, and adds to the
+// accelerations of owned fluid particles.
 #include "particles/ParticleStore.hpp"
 #include "sph/CellList.hpp"
 #include "sph/ForceModel.hpp"

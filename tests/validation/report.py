@@ -95,13 +95,16 @@ def main():
             row += [fmt(m.get(k), f) for k, _, f in spec["columns"]]
             row += ["yes" if m.get("ok") else "no"]
             out.append("| " + " | ".join(row) + " |")
-        out += ["", "Stability and conservation (first to last time folder):", "",
-                "| run | finished | fluid lost | wall crossings | mass change | energy change / (M g H) | smallest dt [s] | scheme |",
+        out += ["", "Stability and conservation (first to last time folder; fluid particles in the wall layers",
+                "and through a wall: the most in any folder checked, by the boundary share of their kernel",
+                "support, > 0.5 and > 0.9, tests/regression/checks/runSummary.py):", "",
+                "| run | finished | fluid lost | in the wall layers / through a wall | mass change | energy change / (M g H) | smallest dt [s] | scheme |",
                 "|---|---|---|---|---|---|---|---|"]
         for m in rs:
             out.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 m.get("label"), "blow-up" if m.get("blowUp") else ("yes" if m.get("finished") else "no"),
-                fmt(m.get("removed"), "{:d}"), fmt(m.get("wallCrossings"), "{:d}"), fmt(m.get("massChange"), "{:.1e}"),
+                fmt(m.get("removed"), "{:d}"),
+                "%s / %s" % (fmt(m.get("wallEntries"), "{:d}"), fmt(m.get("wallCrossings"), "{:d}")), fmt(m.get("massChange"), "{:.1e}"),
                 fmt(m.get("energyChange"), "{:+.2e}"), fmt(m.get("dtSmallest"), "{:.3g}"),
                 m.get("scheme", "").split(",")[0]))
         key, label, scale = spec["error"]

@@ -23,11 +23,11 @@
 #include "io/ParticleFile.hpp"
 #include "io/RunState.hpp"
 #include "io/TimeFolderWriter.hpp"
+#include "motion/TankMotion.hpp"
 #include "parallel/HaloExchange.hpp"
 #include "sph/ReadSchemeSettings.hpp"
 #include "sph/Scheme.hpp"
 #include "waves/WaveMaker.hpp"
-#include "motion/TankMotion.hpp"
 #include "waves/sponge/SpongeLayer.hpp"
 
 namespace sph {
@@ -101,7 +101,8 @@ struct DeltaTRange {
 };
 
 void printReport(const SchemeTimings& t, double wall, double output, double functions, std::size_t n,
-                 std::size_t removed, const DeltaTRange& dts, const Communicator& comm, const HaloExchange* halo) {
+                 std::size_t removed, const DeltaTRange& dts, const Communicator& comm,
+                 const HaloExchange* halo) {
   std::cout << "\nEnd of run: " << t.steps << " steps in " << formatDuration(wall) << " ("
             << std::setprecision(4) << wall << " s wall), " << n << " particles";
   if (removed) std::cout << ", " << removed << " fluid particles removed outside the domain";

@@ -11,7 +11,9 @@ class Symplectic final : public Integrator {
  public:
   explicit Symplectic(double rho0) : Integrator(rho0) {}
   const char* name() const override { return "symplectic"; }
-  double evaluationTime(int k, double dt) const override { return k == 0 ? 0.0 : 0.5 * dt; }  // a^n, a^{n+1/2}
+  double evaluationTime(int k, double dt) const override {
+    return k == 0 ? 0.0 : 0.5 * dt;
+  }  // a^n, a^{n+1/2}
   void reset(const ParticleStore&) override {}
   void step(ParticleStore& ps, Rates& rates, double dt, const Evaluate& evaluate) override;
   void restore(ParticleStore& ps) const override;

@@ -9,9 +9,11 @@ log.wcsphSolver and its time folders:
   energy     change of the mechanical energy sum m (|u|^2/2 + g z + e(rho)), e the Tait
              equation's elastic energy per unit mass, in units of M g H (M the fluid mass,
              H the initial height of the fluid), first to last folder
-  walls      fluid particles that crossed a wall in any time folder: those whose kernel
-             support is more than half boundary (sum_b V_b W / sum_j V_j W > 0.5; a particle
-             at a flat wall's surface sees 0.5, one dx/2 inside the fluid 0.25, one in a corner 0.44)
+  walls      fluid particles in a wall, the most in any time folder, by the boundary share of
+             their kernel support, sum_b V_b W / sum_j V_j W (at a flat wall of two layers: 0.25
+             dx/2 inside the fluid, 0.44 in a corner, 0.5 on the wall's surface, 0.74 on its
+             first layer, 0.90 one dx inside it): entered the layers (> 0.5) and through a
+             wall (> 0.9, past the first layer)
 
 Prints one line per figure; --json FILE writes them as a JSON object for bin/validate's report;
 --stable makes it a check of the stability suite (exit 1 on a blow-up, a lost particle or a
@@ -71,8 +73,8 @@ def energy(d, g, c0, rho0, gamma):
     return float(np.sum(m * (0.5 * np.sum(u * u, axis=1) + g * x[:, 2] + e)))
 
 
-def crossed(d):
-    """Fluid particles whose kernel support is more than half boundary."""
+def inWalls(d):
+    """Fluid particles whose kernel support is more than half, and more than 0.9, boundary."""
     dim = int(d["attrs"]["dimension"])
     h = float(d["attrs"]["h"])
     pos = d["position"][:, [0, 2]] if dim == 2 else d["position"]
@@ -81,14 +83,14 @@ def crossed(d):
     wall = d["type"] != 0
     tree = cKDTree(pos)
     pairs = tree.query_ball_point(pos[fluid], 2 * h)
-    n = 0
+    entered = through = 0
     for i, js in zip(fluid, pairs):
         js = np.asarray(js)
         w = vol[js] * wendland(np.linalg.norm(pos[js] - pos[i], axis=1), h, dim)
-        tot = w.sum()
-        if tot > 0 and w[wall[js]].sum() / tot > 0.5:
-            n += 1
-    return n
+        share = w[wall[js]].sum() / w.sum()
+        entered += share > 0.5
+        through += share > 0.9
+    return int(entered), int(through)
 
 
 def main():
@@ -115,12 +117,13 @@ def main():
             E0 = energy(first, a.g, out["c0"], a.rho0, a.gamma)
             E1 = energy(last, a.g, out["c0"], a.rho0, a.gamma)
             out["energyChange"] = (E1 - E0) / (M0 * a.g * H)
-        worst, at = 0, ts[0]
+        entered, worst, at = 0, 0, ts[0]
         for t in ts[:: max(1, a.every)] + ([ts[-1]] if (len(ts) - 1) % max(1, a.every) else []):
-            n = crossed(particles.read(a.case, t))
+            e, n = inWalls(particles.read(a.case, t))
+            entered = max(entered, e)
             if n > worst:
                 worst, at = n, t
-        out.update(wallCrossings=worst, wallCrossingsAt=float(at))
+        out.update(wallEntries=entered, wallCrossings=worst, wallCrossingsAt=float(at))
     if a.stable:
         out["ok"] = bool(out.get("finished") and not out.get("blowUp") and out.get("removed", 1) == 0
                          and out.get("wallCrossings", 1) == 0)

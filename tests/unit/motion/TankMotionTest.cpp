@@ -24,8 +24,8 @@ TEST(TankMotion, HarmonicSwayAccelerationAfterTheRamp) {
     EXPECT_EQ(a.y(), 0.0);
     EXPECT_EQ(a.z(), 0.0);
   }
-  EXPECT_EQ(m->acceleration(0.0).x(), 0.0);                                 // from rest
-  EXPECT_LT(std::abs(m->acceleration(0.5).x()), 0.03 * 16 * 0.5);          // ramping
+  EXPECT_EQ(m->acceleration(0.0).x(), 0.0);                        // from rest
+  EXPECT_LT(std::abs(m->acceleration(0.5).x()), 0.03 * 16 * 0.5);  // ramping
   EXPECT_NE(m->describe().find("period 1.5708 s"), std::string::npos) << m->describe();
 }
 

@@ -104,7 +104,8 @@ TEST(Decomposition, RcbAnyCountCutsLongestAxisAndTiles) {
 
 TEST(Decomposition, SlabDirectionCutsAcrossTheChosenAxis) {
   const ParticleStore ps = block(10, 30, 4, 0.01);  // 30 planes of 40 particles along y
-  const Subdomains s = decompose(dict("numberOfSubdomains 3; method slab; direction y;"), ps, 3, Communicator{});
+  const Subdomains s =
+      decompose(dict("numberOfSubdomains 3; method slab; direction y;"), ps, 3, Communicator{});
   ASSERT_EQ(s.size(), 3);
   for (auto k : counts(ps, s)) EXPECT_EQ(k, ps.size() / 3);  // 10 planes each
   EXPECT_NEAR(s.boxes[0].upper[1], 0.1, 0.01);
