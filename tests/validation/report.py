@@ -51,6 +51,9 @@ CASES = {
         columns=[("H2Rms", "H2 RMS [m]", "{:.4f}"), ("H4Rms", "H4 RMS [m]", "{:.4f}"),
                  ("H2MeanError", "H2 mean", "{:+.1%}"), ("H4MeanError", "H4 mean", "{:+.1%}")],
         plots=["waterLevel.png"]),
+    "plungingBreaker2D": dict(
+        title="Plunging breaker on a 1:10 beach, 2D (stability)", against="stability only",
+        error=(None, "", 1), columns=[]),
     "sloshingTank2D": dict(
         title="Violent sloshing: a 2D tank swayed at resonance (stability)", against="stability only",
         error=(None, "", 1), columns=[]),

@@ -137,6 +137,7 @@ suite() {
       wavesLadder 12 0.04 0.03
       sphericLadder 0.6 0.08
       stability sloshingTank2D sloshingTank2D 4 0.02
+      stability plungingBreaker2D plungingBreaker2D 10 0.03
       ;;
     standard | full)  # the issues' own targets are checked (and reported) as they are
       hydrostaticTol="" frontTol=0.05 lobovskyTol="" wavesTol=""
@@ -151,6 +152,8 @@ suite() {
       sphericLadder 6 0.0275
       stability sloshingTank2D sloshingTank2D 10 0.01
       stability sloshingTank2D sloshingTank2D 10 0.005
+      stability plungingBreaker2D plungingBreaker2D 20 0.015
+      stability plungingBreaker2D plungingBreaker2D 20 0.01
       if [ "$level" = full ]; then
         damBreakLadder 0.0025
         lobovskyLadder 0.002
