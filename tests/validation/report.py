@@ -45,6 +45,20 @@ CASES = {
         columns=[("heightErrorMean", "mean H error", "{:+.1%}"), ("rmsMisfit", "RMS / H", "{:.1%}"),
                  ("decayPerWavelength", "decay per L", "{:.2%}"), ("reflection", "K_R", "{:.3f}"),
                  ("velocityError1", "u amp. z = 0.25", "{:+.1%}")]),
+    "verticalCylinder3D": dict(
+        title="Waves on a vertical cylinder (paper §6; case A H = 6 cm, B H = 10 cm)",
+        against="MacCamy & Fuchs (1954), linear diffraction (case B: the excess over it; the paper: 12 % and 15 %)",
+        error=("forceError", "force amplitude / MacCamy-Fuchs - 1", 1),
+        columns=[("forceError", "force", "{:+.1%}"), ("momentError", "moment", "{:+.1%}")]),
+    "verticalBreakwater3D": dict(
+        title="Waves on a vertical breakwater's head (paper §5)",
+        against="the same basin without the breakwater (Lara et al.'s data are not public)",
+        error=(None, "", 1),
+        columns=[("reflectionRatioWG4", "H ratio at WG4 (reflection)", "{:.3f}"),
+                 ("diffractionWG7", "H ratio at WG7 (diffraction)", "{:.3f}")]),
+    "verticalBreakwater3D-without": dict(
+        title="The breakwater's basin without it (the contrast)", against="stability", error=(None, "", 1),
+        columns=[]),
     "damBreak3D": dict(
         title="SPHERIC Test 2 (3D dam break on a box)", against="MARIN's experiment, gauges H2 and H4",
         error=("H2Rms", "H2 water height RMS difference [m]", 1),

@@ -104,6 +104,29 @@ wavesModels() {  # DX END: the models' table of issue 6 (error and cost with eac
   done
 }
 
+cylinderCases() {  # DX CASE...: the paper's §6, A (H = 6 cm; force and moment within 10 %) and B (10 cm)
+  local dx=$1 c H tol
+  shift
+  for c in "$@"; do
+    H=0.06 tol="--tol 0.1"
+    [ "$c" = B ] && H=0.10 tol=""
+    run verticalCylinder3D "case$c-dx$dx" verticalCylinder3D "setKey system/setupDict dx $dx" \
+      "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" ||
+      continue
+    check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --json ../metrics.json $tol
+  done
+}
+
+breakwaterCases() {  # DX: the paper's §5 basin with and without the breakwater (reflection, diffraction)
+  local dx=$1
+  run verticalBreakwater3D-without "dx$dx" verticalBreakwater3D "setKey system/setupDict dx $dx" \
+    "setKey system/controlDict endTime 19" "sed -i '/^    breakwater /,/^    }/d' system/setupDict" \
+    "sed -i '/^    breakwater\$/,/^    }/d' system/controlDict" && check $PY "$checks/runSummary.py" . --stable --json ../metrics.json
+  run verticalBreakwater3D "dx$dx" verticalBreakwater3D "setKey system/setupDict dx $dx" \
+    "setKey system/controlDict endTime 19" || return 0
+  check $PY "$checks/breakwater.py" . "../../../verticalBreakwater3D-without/dx$dx/case" --window 13 19 --json ../metrics.json
+}
+
 sphericLadder() {  # END DX...
   local end=$1
   shift
@@ -150,6 +173,8 @@ suite() {
       wavesLadder 60 0.02
       sphericLadder 2 0.0367 0.0275 0.0183
       sphericLadder 6 0.0275
+      cylinderCases 0.05 A B
+      breakwaterCases 0.02
       stability sloshingTank2D sloshingTank2D 10 0.01
       stability sloshingTank2D sloshingTank2D 10 0.005
       stability plungingBreaker2D plungingBreaker2D 20 0.015
@@ -159,6 +184,7 @@ suite() {
         lobovskyLadder 0.002
         wavesLadder 20 0.006
         sphericLadder 2 0.0092
+        cylinderCases 0.025 A B
       fi
       ;;
   esac

@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Waves on a vertical cylinder (tutorials/verticalCylinder3D, paper §6) against MacCamy & Fuchs
+(formulas.md (c), as bin/plotPostProcessing computes it): the in-line force F_x and the
+overturning moment about the bed (M_y about the CofR on the bed) over a steady window, each
+amplitude half the mean range per wave period, as ratios to the linear theory's. Exits 1 when
+they are off by more than --tol (case A); for the steeper case B the excess over linear theory
+is the figure (the paper: 12 % force, 15 % moment)."""
+import argparse
+import glob
+import importlib.machinery
+import importlib.util
+import math
+import os
+import sys
+
+import numpy as np
+
+import metrics
+
+here = os.path.dirname(os.path.abspath(__file__))
+_loader = importlib.machinery.SourceFileLoader("plotPostProcessing", os.path.join(here, "..", "..", "..", "bin",
+                                                                                   "plotPostProcessing"))
+_spec = importlib.util.spec_from_loader("plotPostProcessing", _loader)
+ppp = importlib.util.module_from_spec(_spec)
+_loader.exec_module(ppp)
+
+
+def amplitude(t, v, T):
+    """Half the mean range over whole periods of the record."""
+    n = int((t[-1] - t[0]) / T)
+    r = [np.ptp(v[(t >= t[0] + k * T) & (t < t[0] + (k + 1) * T)]) for k in range(n)]
+    return 0.5 * float(np.mean(r)) if r else float("nan")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case")
+    ap.add_argument("--H", type=float, required=True)
+    ap.add_argument("--T", type=float, default=1.2)
+    ap.add_argument("--d", type=float, default=0.5)
+    ap.add_argument("--a", type=float, default=0.23)
+    ap.add_argument("--name", default="cylinder")
+    ap.add_argument("--window", type=float, nargs=2, required=True)
+    ap.add_argument("--tol", type=float, default=None, help="allowed |amplitude / MacCamy-Fuchs - 1|")
+    ap.add_argument("--json", default=None)
+    a = ap.parse_args()
+    F0, M0, _ = ppp.maccamy_fuchs(a.H, a.T, a.d, a.a)
+    f = np.loadtxt(sorted(glob.glob("%s/postProcessing/%s/*/force.dat" % (a.case, a.name)))[-1], comments="#")
+    m = np.loadtxt(sorted(glob.glob("%s/postProcessing/%s/*/moment.dat" % (a.case, a.name)))[-1], comments="#")
+    sel = (f[:, 0] >= a.window[0]) & (f[:, 0] <= a.window[1])
+    Fa = amplitude(f[sel, 0], f[sel, 1], a.T)
+    Ma = amplitude(m[sel, 0], m[sel, 2], a.T)
+    ef, em = Fa / F0 - 1, Ma / M0 - 1
+    print("cylinder a = %g m, H = %g m, T = %g s, d = %g m, window %g-%g s" % (a.a, a.H, a.T, a.d, *a.window))
+    print("  force amplitude  %.3f N   MacCamy & Fuchs %.3f N    %+.1f %%" % (Fa, F0, 100 * ef))
+    print("  moment amplitude %.3f N m MacCamy & Fuchs %.3f N m  %+.1f %%" % (Ma, M0, 100 * em))
+    ok = a.tol is None or (abs(ef) <= a.tol and abs(em) <= a.tol)
+    metrics.save(a.json, forceError=ef, momentError=em, ok=bool(ok))
+    print("cylinder:", "ok" if ok else "FAILED")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
