@@ -3,12 +3,16 @@
 // primitives and of imported surfaces. Fluid is the global lattice (i + 1/2)·dx inside the
 // shape; boundary particles lie on offset surfaces at (1/2 + k·layerSpacing)·dx outside
 // (a container) or inside (a solid body) the surface, k = 0 .. layers−1, as the box's layers
-// (the paper's staggered layers, §2.3.1): lattice points within dx/2 of each offset surface
-// are projected onto it along the distance gradient, odd layers from the lattice shifted by
-// dx/2 (staggered); points closer than dx/2 to another of the same layer are merged, and a few
-// relaxation steps (neighbours closer than 1.05 dx push apart along the surface) even out the
-// cover where the projection of the lattice is uneven (surfaces oblique to the axes). On
-// faces along the axes the layers are the box's lattice layers, untouched.
+// (the paper's staggered layers, §2.3.1). Each layer: lattice points within dx/2 of its offset
+// surface are projected onto it along the distance gradient, odd layers from the lattice
+// shifted by dx/2 (staggered), and points closer than dx/2 to another merged; the cover is
+// then relaxed by a smooth repulsion along the surface (range ≈ 2 spacings of the hexagonal
+// cover of one particle per dx²), on closed surfaces its count set to the layer's area / dx²
+// (the area from the lattice, smoothly weighted by the distance) by removing particles where
+// they crowd or adding them where they thin out, and relaxed again: an even cover where the
+// projected lattice is uneven (surfaces oblique to the axes, curved, with edges). On faces
+// along the axes the layers are the box's lattice layers, untouched (the cover relaxes
+// against them), as is the projected lattice near the bounds that cut a clipped surface.
 #include <utility>
 
 #include "geometry/Shape.hpp"
@@ -48,9 +52,18 @@ class ImplicitShape : public Shape {
   LatticeContext ctx_;
 
  private:
+  // One layer's particles, their normals (unit distance gradients) and whether they stay put
+  // (lattice points on faces along the axes, the cut edges of a clipped surface).
+  struct Cover {
+    std::vector<Vec3> p, normal;
+    std::vector<char> frozen;
+  };
   std::vector<Vec3> offsetLayers(double side) const;
-  bool project(Vec3& p, double d) const;  // onto the offset surface at signed distance d
-  void relax(std::vector<Vec3>& layer, double d) const;
+  // Onto the offset surface at signed distance d; `normal` gets the unit gradient there.
+  bool project(Vec3& p, double d, Vec3* normal = nullptr) const;
+  double coverSpacing() const;  // of the hexagonal cover of one particle per dx² (dx in 2D)
+  void relax(Cover& c, double d, int steps) const;
+  void setCount(Cover& c, std::size_t target, double d) const;  // `target` particles, even
   Vec3 lo_ = Vec3::Zero(), hi_ = Vec3::Zero();
 };
 

@@ -6,7 +6,7 @@
 . "$(dirname "$0")/common.sh.inc"
 freshCase verticalCylinder3D verticalCylinder3D
 setupCase -dry-run > log.dry
-grep -Eq "cylinder +structure +7[0-9]{2} particles" log.dry || fail "no cylinder: $(cat log.dry)"
+grep -Eq "cylinder +structure +(7|8)[0-9]{2} particles" log.dry || fail "no cylinder: $(cat log.dry)"
 grep -q "paddle_19 " log.dry || fail "not 20 plates across the 5 m basin"
 setKey system/setupDict dx 0.1
 setKey system/controlDict endTime 0.1
