@@ -48,6 +48,7 @@ struct PairParams {
   double skin = 0;                       // absolute skin s of the cell list [m]: cells are 2h + s
   // CSPM (Eq. 4): fallback to the plain gradient below this det L or above this condition.
   double cspmMinDeterminant = 0.5, cspmMaxCondition = 25;
+  bool cspmContinuity = false;
   // SPS (Eq. 8-9): Smagorinsky constant, von Karman constant, Yoshizawa's C_I.
   double smagorinskyCs = 0.1, vonKarman = 0.4, spsCI = 0.0066;
 };

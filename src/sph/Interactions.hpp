@@ -494,8 +494,8 @@ class Interactions final : public ForceModel {
           const T vxi = T(vx[i]), vyi = T(vy[i]), vzi = T(vz[i]);
           const T rhoi = T(rho[i]), Pi = T(P[i]);
           const T Ki = diff.hydrostaticFactor(rho[i], p[i]);
-          T sax = 0, say = 0, saz = 0, sdr = 0, sdd = 0, smu = 0;
-#pragma omp simd reduction(+ : sax, say, saz, sdr, sdd) reduction(max : smu)
+          T sax = 0, say = 0, saz = 0, sdr = 0, sdrc = 0, sdd = 0, smu = 0;
+#pragma omp simd reduction(+ : sax, say, saz, sdr, sdrc, sdd) reduction(max : smu)
           for (int k = 0; k < n; ++k) {
             const T drx = xi - sx[k], drz = zi - sz[k];
             const T dvx = vxi - svx[k], dvz = vzi - svz[k];
@@ -529,7 +529,8 @@ class Interactions final : public ForceModel {
             const T rhoSum = rhoi + srho[k];
             const T invD = T(1) / ((r2 + eta2) * rhoSum);
             const T invR = invD * rhoSum;              // 1/(r^2 + eta^2)
-            sdr += sV[k] * uDotG * F;                  // Eq. 11
+            sdr += sV[k] * udotr * F;  // Eq. 11, plain gradient
+            if constexpr (Corr::active) sdrc += sV[k] * uDotG * F;  // Eq. 11, corrected
             T cu = 0, cr = -(Pi + sP[k]) * sm[k] * F;  // Eq. 12, pressure
             visc.add(sm[k], F, rDotG, udotr, invD, cu, cr);
             sax += cr * rtx + cu * dvx;
@@ -562,6 +563,8 @@ class Interactions final : public ForceModel {
           ax[i] = real(a[0]);
           ay[i] = real(a[1]);
           az[i] = real(a[2]);
+          if constexpr (Corr::active)
+            if (prm_.cspmContinuity) sdr = sdrc;  // per particle, not per pair
           drho[i] = real(rho[i] * double(sdr) + diffCoef * double(sdd));
           maxA2 = std::max(maxA2, a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
           maxMu = std::max(maxMu, double(smu));

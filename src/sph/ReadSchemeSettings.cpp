@@ -95,13 +95,15 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
     s.rhoMinFactor = b[0];
     s.rhoMaxFactor = b[1];
   }
-  // CSPM, Eq. 3-4: `kernelCorrection CSPM;` or { type CSPM; minDeterminant 0.5; maxCondition 25; }
+  // CSPM, Eq. 3-4: `kernelCorrection CSPM;` or
+  // { type CSPM; minDeterminant 0.5; maxCondition 25; continuity no; }
   s.kernelCorrection =
       chooseModel(d, "kernelCorrection", {KernelCorrectionType::none, KernelCorrectionType::CSPM},
                   s.kernelCorrection, sub);
   if (sub && s.kernelCorrection == KernelCorrectionType::CSPM) {
     s.cspmMinDeterminant = positive(*sub, "minDeterminant", s.cspmMinDeterminant, true);
     s.cspmMaxCondition = positive(*sub, "maxCondition", s.cspmMaxCondition);
+    s.cspmContinuity = sub->getBoolOr("continuity", s.cspmContinuity);
   }
   // SPS, Eq. 8-9: `turbulence SPS;` or { type SPS; Cs 0.1; kappa 0.4; CI 0.0066; }
   s.turbulence = chooseModel(d, "turbulence", {TurbulenceType::none, TurbulenceType::SPS}, s.turbulence, sub);

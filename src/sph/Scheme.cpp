@@ -52,6 +52,7 @@ std::unique_ptr<Scheme> Scheme::create(const SchemeSettings& s) {
   p.skin = 2.0 * p.h * s.neighbourSkin;
   p.cspmMinDeterminant = s.cspmMinDeterminant;
   p.cspmMaxCondition = s.cspmMaxCondition;
+  p.cspmContinuity = s.cspmContinuity;
   p.smagorinskyCs = s.smagorinskyCs;
   p.vonKarman = s.vonKarman;
   p.spsCI = s.spsCI;

@@ -39,6 +39,9 @@ struct SchemeSettings {
   // condition number of L exceeds cspmMaxCondition (src/sph/kernelCorrection/CSPM.hpp).
   KernelCorrectionType kernelCorrection = KernelCorrectionType::none;
   double cspmMinDeterminant = 0.5, cspmMaxCondition = 25;
+  // The continuity equation with the corrected gradient too (off: the plain gradient, which
+  // sees every approaching pair; corrected, particle noise compacts the fluid unseen).
+  bool cspmContinuity = false;
   // SPS (Eq. 8-9): Smagorinsky Cs, von Karman kappa (Bradbrook limit), Yoshizawa C_I.
   TurbulenceType turbulence = TurbulenceType::none;
   double smagorinskyCs = 0.1, vonKarman = 0.4, spsCI = 0.0066;

@@ -309,7 +309,7 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
       const V3 gW = mul(Linv[i], gW0);  // CSPM: grad~_i W_ij (Eq. 4); else grad_i W_ij
       const double r2 = dot(rij, rij);
       if (r2 >= 4 * h * h) continue;
-      const double t = Vol[j] * dot(uij, gW);  // Eq. 11
+      const double t = Vol[j] * dot(uij, s.cspmContinuity ? gW : gW0);  // Eq. 11 (plain unless asked)
       dr += t;
       drMag += std::abs(t);
       V3 term{0, 0, 0};
@@ -488,7 +488,10 @@ TEST(InteractionsReference, TermsAreSignificant) {
   cspm.kernelCorrection = KernelCorrectionType::CSPM;
   sps.turbulence = TurbulenceType::SPS;
   EXPECT_GT(maxRelDiff(s, cspm, false), 1e-3) << "CSPM correction (Eq. 4), momentum";
-  EXPECT_GT(maxRelDiff(s, cspm, true), 1e-3) << "CSPM correction (Eq. 4), continuity";
+  SchemeSettings cspmContinuity = cspm;
+  cspmContinuity.cspmContinuity = true;
+  EXPECT_GT(maxRelDiff(s, cspmContinuity, true), 1e-3) << "CSPM correction (Eq. 4), continuity";
+  EXPECT_LT(maxRelDiff(s, cspm, true), 1e-14) << "CSPM, continuity no: the plain gradient";
   EXPECT_GT(maxRelDiff(s, sps, false), 1e-3) << "SPS stress (Eq. 8-9, 12)";
   mdbc.boundary = BoundaryType::modifiedDBC;
   art.viscosity = ViscosityType::artificial;

@@ -31,6 +31,7 @@ SchemeSettings settings(int dim, KernelCorrectionType corr) {
   s.densityDiffusion = DensityDiffusionType::none;
   s.precision = PairPrecision::double_;
   s.kernelCorrection = corr;
+  s.cspmContinuity = true;  // the corrected gradient is read through the continuity equation
   return s;
 }
 
