@@ -5,7 +5,8 @@
 # docs/waves.md, from bin/validate regularWaves2D): mean height within 25 % of H and mean
 # level within 6 % of H at x = 2-6 m, RMS misfit to Stokes 2nd order <= 15 % of H, reflection
 # K_R <= 0.1 at x = 4-4.6 m, pressure and velocity amplitudes at x = 6 m within 30 %.
-# Measured at the time of writing: heights -13 ... -27 %, RMS 9.7 %, K_R 0.013.
+# Measured (laminar viscosity, the tutorial's default since session 4): heights -10 ... -20 % at
+# x = 2-6 m, RMS 10.8 %, K_R 0.017 (with artificial viscosity alpha 0.01: -13 ... -27 %).
 . "$(dirname "$0")/common.sh.inc"
 freshCase regularWaves2D regularWaves2D
 setKey system/setupDict dx 0.03
