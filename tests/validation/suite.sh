@@ -13,10 +13,13 @@ suiteFailed=0
 # setModels VISCOSITY DIFFUSION CORRECTION TURBULENCE: the scheme of constant/sphProperties.
 setModels() {
   local f=constant/sphProperties
+  sed -i '/^viscosity/,/^}/{/alpha/d}' $f
   if [ "$1" = laminar ]; then
-    sed -i '/^viscosity/,/^}/{s/type .*/type        laminar;/;/alpha/d}' $f
+    sed -i '/^viscosity/,/^}/s/^ *type .*/    type        laminar;/' $f
+  else  # artificial, Monaghan's alpha 0.01
+    sed -i '/^viscosity/,/^}/s/^ *type .*/    type        artificial;\n    alpha       0.01;/' $f
   fi
-  sed -i "/^densityDiffusion/,/^}/s/type .*/type        $2;/" $f
+  sed -i "/^densityDiffusion/,/^}/s/^ *type .*/    type        $2;/" $f
   sed -i '/^kernelCorrection/d;/^turbulence/d' $f
   [ "$3" = none ] || echo "kernelCorrection $3;" >> $f
   [ "$4" = none ] || echo "turbulence $4;" >> $f
