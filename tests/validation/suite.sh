@@ -98,8 +98,8 @@ wavesLadder() {  # END DX...: regular waves, window from 8 s (quick) or 10 s to 
 
 wavesModels() {  # DX END: the models' table of issue 6 (error and cost with each switched on)
   local dx=$1 end=$2 v
-  for v in "artificial Fourtakas none none" "laminar Fourtakas none none" "laminar none CSPM none" \
-    "laminar Fourtakas none SPS" "laminar none CSPM SPS" "laminar Fourtakas CSPM SPS"; do
+  for v in "artificial Fourtakas none none" "laminar Fourtakas none none" "laminar Fourtakas CSPM none" \
+    "laminar none CSPM none" "laminar Fourtakas none SPS" "laminar none CSPM SPS" "laminar Fourtakas CSPM SPS"; do
     set -- $v
     run regularWaves2D-models "dx$dx-$1-$2-$3-$4" regularWaves2D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime $end" "setModels $v" || continue
