@@ -45,6 +45,11 @@ CASES = {
         columns=[("heightErrorMean", "mean H error", "{:+.1%}"), ("rmsMisfit", "RMS / H", "{:.1%}"),
                  ("decayPerWavelength", "decay per L", "{:.2%}"), ("reflection", "K_R", "{:.3f}"),
                  ("velocityError1", "u amp. z = 0.25", "{:+.1%}")]),
+    "waveBasin3D": dict(
+        title="3D wave basin, 2 m wide, periodic sides: uniformity across the width",
+        against="the heights at y = 0.5, 1, 1.5 m (issue 6: spread <= 3 % at x = 6 m)",
+        error=("spreadAcross", "height spread across y at x = 6 m", 1),
+        columns=[("spreadAcross", "spread at x = 6 m", "{:.1%}")]),
     "verticalCylinder3D": dict(
         title="Waves on a vertical cylinder (paper §6; case A H = 6 cm, B H = 10 cm)",
         against="MacCamy & Fuchs (1954), linear diffraction (case B: the excess over it; the paper: 12 % and 15 %)",

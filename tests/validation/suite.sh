@@ -130,6 +130,14 @@ breakwaterCases() {  # DX: the paper's §5 basin with and without the breakwater
   check $PY "$checks/breakwater.py" . "../../../verticalBreakwater3D-without/dx$dx/case" --window 13 19 --json ../metrics.json
 }
 
+basin3D() {  # DX...: waveBasin3D, the waves' uniformity across the width at x = 6 m (<= 3 %)
+  for dx in "$@"; do
+    run waveBasin3D "dx$dx-13s" waveBasin3D "setKey system/setupDict dx $dx" "setKey system/controlDict endTime 13" ||
+      continue
+    check $PY "$checks/waveUniformity.py" . --window 9 13 --json ../metrics.json
+  done
+}
+
 sphericLadder() {  # END DX...
   local end=$1
   shift
@@ -176,6 +184,7 @@ suite() {
       wavesLadder 60 0.02
       sphericLadder 2 0.0367 0.0275 0.0183
       sphericLadder 6 0.0275
+      basin3D 0.1 0.05
       cylinderCases 0.05 A B
       breakwaterCases 0.02
       stability sloshingTank2D sloshingTank2D 10 0.01
