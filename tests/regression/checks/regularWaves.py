@@ -114,9 +114,19 @@ def main():
           % (a.xmin, a.xmax, phase, rms, 100 * rms / a.H))
     print("height decay along the flume: %.2f %% of H per wavelength" % decay)
     ok &= rms <= a.rms_tol * a.H
-    sponge = [Hm for x, Hm, _, _ in rows if x >= 11.4]
+    # In the sponge the wave may be too small to cross zero cleanly: its height there is the
+    # mean range per period over the gauge's window.
+    sponge = []
+    for i, x in enumerate(xs):
+        sel = (t >= a.ramp + x / cg + a.T) & (t <= t1)
+        if x >= 11.4 and sel.sum() >= 10:
+            tt, ee = t[sel], data[sel, i + 1]
+            n = int((tt[-1] - tt[0]) / a.T)
+            r = [np.ptp(ee[(tt >= tt[0] + j * a.T) & (tt < tt[0] + (j + 1) * a.T)]) for j in range(n)]
+            if r:
+                sponge.append(float(np.mean(r)))
     if sponge:
-        print("height in the sponge (x = 11.5 m): %.1f %% of H" % (100 * sponge[0] / a.H))
+        print("height in the sponge (x = 11.5 m, mean range per period): %.1f %% of H" % (100 * sponge[0] / a.H))
         ok &= sponge[0] <= a.sponge_tol * a.H
     rf = latest(a.case, "reflection", "reflection.dat")
     if rf:
