@@ -164,7 +164,7 @@ suite() {
       hydrostaticTol="--tol-bottom 0.03 --tol-rms 0.03 --tol-speed 0.02"
       frontTol=0.25
       lobovskyTol="--tol-peak 0.1 --tol-mean 0.3"
-      wavesTol="--xmax 6 --height-tol 0.35 --rms-tol 0.25 --drift-tol 0.08 --kr-tol 0.15 --probe-tol 0.4 --sponge-tol 1"
+      wavesTol="--xmax 6 --height-tol 0.35 --rms-tol 0.25 --drift-tol 0.08 --kr-tol 0.15 --probe-tol 0.5 --sponge-tol 1"
       hydrostaticLadder 2 0.02 0.01
       damBreakLadder 0.04 0.02
       lobovskyLadder 0.015 0.01

@@ -161,9 +161,15 @@ def main():
             u_amp = a.H / 2 * w * math.cosh(kz) / math.sinh(k * a.d)
             pp = P[sel, j + 1]
             uu = Ud[sel, 1 + 3 * j]
-            pm = 0.5 * (np.percentile(pp, 99) - np.percentile(pp, 1))
-            um = 0.5 * (np.percentile(uu, 99) - np.percentile(uu, 1))
-            print("probe z = %.2f m: pressure amplitude %.1f Pa (theory %.1f, %+.1f %%), u amplitude %.4f m/s "
+            # First-harmonic amplitudes (the theory's), by least squares at the wave frequency:
+            # the acoustic noise of weakly compressible pressure averages out of the fit.
+            tt = P[sel, 0]
+            M = np.column_stack([np.cos(w * tt), np.sin(w * tt), np.cos(2 * w * tt), np.sin(2 * w * tt),
+                                 np.ones_like(tt)])
+            cp = np.linalg.lstsq(M, pp, rcond=None)[0]
+            cu = np.linalg.lstsq(M, uu, rcond=None)[0]
+            pm, um = math.hypot(cp[0], cp[1]), math.hypot(cu[0], cu[1])
+            print("probe z = %.2f m: first-harmonic pressure amplitude %.1f Pa (theory %.1f, %+.1f %%), u amplitude %.4f m/s "
                   "(theory %.4f, %+.1f %%)" % (z, pm, p_amp, 100 * (pm / p_amp - 1), um, u_amp, 100 * (um / u_amp - 1)))
             ok &= abs(pm / p_amp - 1) <= a.probe_tol and abs(um / u_amp - 1) <= a.probe_tol
             figures["pressureError%d" % j] = float(pm / p_amp - 1)
