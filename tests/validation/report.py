@@ -137,6 +137,10 @@ def main():
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o")
             for x, y, t in pts:
                 ax.annotate(t, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
+            from matplotlib.ticker import NullFormatter
+            for axis in (ax.xaxis, ax.yaxis):
+                axis.set_minor_formatter(NullFormatter())
+            ax.margins(0.25)
             ax.set_xlabel("wall time [s] (2 vCPUs)")
             ax.set_ylabel(label)
             ax.set_title(spec["title"], fontsize=9)
