@@ -18,11 +18,13 @@
 #include <tuple>
 #include <vector>
 
+#include "SchemeTestUtils.hpp"
 #include "core/Error.hpp"
 #include "sph/BuiltSchemes.hpp"
 #include "sph/Scheme.hpp"
 
 using namespace sph;
+using sph::test::ScopedThreads;
 
 namespace {
 
@@ -65,11 +67,6 @@ struct RefKernel {
 
 // Small problems run on one thread: their OpenMP fork-joins would dominate (on a loaded machine
 // each can wait a time slice). The threaded path is tied to this one bitwise by InteractionsThreads.
-struct ScopedThreads {
-  int saved = omp_get_max_threads();
-  explicit ScopedThreads(int n) { omp_set_num_threads(n); }
-  ~ScopedThreads() { omp_set_num_threads(saved); }
-};
 
 struct Combo {
   int dim;

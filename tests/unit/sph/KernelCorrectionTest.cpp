@@ -12,24 +12,19 @@
 #include <cmath>
 #include <cstdint>
 
+#include "SchemeTestUtils.hpp"
 #include "sph/Scheme.hpp"
 
 using namespace sph;
+using sph::test::ScopedThreads;
 
 namespace {
 
 constexpr double dx = 0.01, rho0 = 1000;
 
 SchemeSettings settings(int dim, KernelCorrectionType corr) {
-  SchemeSettings s;
-  s.dimension = dim;
-  s.dx = dx;
-  s.c0 = 20;
-  s.gravity = {0, 0, 0};
-  s.nu0 = 0;
-  s.viscosity = ViscosityType::laminar;
+  SchemeSettings s = test::plainSettings(dim, dx);
   s.densityDiffusion = DensityDiffusionType::none;
-  s.precision = PairPrecision::double_;
   s.kernelCorrection = corr;
   s.cspmContinuity = true;  // the corrected gradient is read through the continuity equation
   return s;
@@ -39,27 +34,11 @@ SchemeSettings settings(int dim, KernelCorrectionType corr) {
 // A = ((0.3, 0.2, -0.7), (0.1, -0.4, 0.5), (0.6, -0.2, 0.9)) (2D: the x, z rows and columns).
 ParticleStore block(int dim, int nx) {
   const double A[3][3] = {{0.3, 0.2, -0.7}, {0.1, -0.4, 0.5}, {0.6, -0.2, 0.9}};
-  ParticleStore ps;
-  std::uint64_t id = 0;
-  const double m = dim == 2 ? rho0 * dx * dx : rho0 * dx * dx * dx;
-  for (int k = 0; k < nx; ++k)
-    for (int j = 0; j < (dim == 3 ? nx : 1); ++j)
-      for (int i = 0; i < nx; ++i) {
-        const double r[3] = {i * dx, dim == 3 ? j * dx : 0.0, k * dx};
-        double u[3];
-        for (int c = 0; c < 3; ++c) u[c] = A[c][0] * r[0] + A[c][1] * r[1] + A[c][2] * r[2];
-        if (dim == 2) u[1] = 0;
-        ps.push_back(r[0], r[1], r[2], u[0], u[1], u[2], rho0, 0, m, id++, ParticleType::fluid, 0);
-      }
-  return ps;
+  return test::fluidLattice(dim, nx, dx, rho0, [&](const double* r, double* u) {
+    for (int c = 0; c < 3; ++c) u[c] = A[c][0] * r[0] + A[c][1] * r[1] + A[c][2] * r[2];
+  });
 }
 double divergence(int dim) { return dim == 2 ? 0.3 + 0.9 : 0.3 - 0.4 + 0.9; }
-
-struct ScopedThreads {
-  int saved = omp_get_max_threads();
-  explicit ScopedThreads(int n) { omp_set_num_threads(n); }
-  ~ScopedThreads() { omp_set_num_threads(saved); }
-};
 
 // Max over particles of |drho/dt + rho div u| / (rho |div u|); `surface`: only particles
 // within 2h of a face (truncated support).

@@ -9,29 +9,18 @@
 #include <cmath>
 #include <cstdint>
 
+#include "SchemeTestUtils.hpp"
 #include "sph/Scheme.hpp"
 
 using namespace sph;
+using sph::test::ScopedThreads;
 
 namespace {
 
 constexpr double dx = 0.01, rho0 = 1000, shear = 2.0;  // gamma [1/s]
 
-struct ScopedThreads {
-  int saved = omp_get_max_threads();
-  explicit ScopedThreads(int n) { omp_set_num_threads(n); }
-  ~ScopedThreads() { omp_set_num_threads(saved); }
-};
-
 SchemeSettings settings(int dim, KernelCorrectionType corr, TurbulenceType turb) {
-  SchemeSettings s;
-  s.dimension = dim;
-  s.dx = dx;
-  s.c0 = 20;
-  s.gravity = {0, 0, 0};
-  s.nu0 = 0;
-  s.viscosity = ViscosityType::laminar;
-  s.precision = PairPrecision::double_;
+  SchemeSettings s = test::plainSettings(dim, dx);
   s.kernelCorrection = corr;
   s.turbulence = turb;
   return s;
@@ -40,14 +29,10 @@ SchemeSettings settings(int dim, KernelCorrectionType corr, TurbulenceType turb)
 // Fluid lattice nx^dim (2D: x-z) in shear u = (gamma z, 0, 0); with `wallGap` > 0 a row
 // (2D) or layer (3D) of wall particles wallGap below the bottom row, moving with the shear too.
 ParticleStore shearBlock(int dim, int nx, double wallGap = 0) {
-  ParticleStore ps;
-  std::uint64_t id = 0;
+  ParticleStore ps =
+      test::fluidLattice(dim, nx, dx, rho0, [](const double* r, double* u) { u[0] = shear * r[2]; });
+  std::uint64_t id = ps.size();
   const double m = dim == 2 ? rho0 * dx * dx : rho0 * dx * dx * dx;
-  for (int k = 0; k < nx; ++k)
-    for (int j = 0; j < (dim == 3 ? nx : 1); ++j)
-      for (int i = 0; i < nx; ++i)
-        ps.push_back(i * dx, dim == 3 ? j * dx : 0, k * dx, real(shear * k * dx), 0, 0, rho0, 0, m, id++,
-                     ParticleType::fluid, 0);
   if (wallGap > 0)
     for (int j = 0; j < (dim == 3 ? nx : 1); ++j)
       for (int i = 0; i < nx; ++i)
