@@ -6,6 +6,8 @@
 #   quick     CI: coarse, short; the error bounds checked are the quick ones (below)
 #   standard  a workstation evening: the tutorials' resolutions and one finer or coarser
 #   full      the paper's resolutions; long (days on 2 cores): see docs/validation.md
+# SPH_VALIDATION_ONLY=CASE,CASE (bin/validate --only) runs only those cases (names as in the
+# report: damBreak3D, regularWaves2D-models, ...); the report covers every run in $out.
 
 threads="${SPH_VALIDATION_THREADS:-$(nproc)}"
 suiteFailed=0
@@ -31,6 +33,9 @@ setModels() {
 run() {
   local name=$1 label=$2 tut=$3 dir="$out/$1/$2"
   shift 3
+  if [ -n "${SPH_VALIDATION_ONLY:-}" ] && [[ ",$SPH_VALIDATION_ONLY," != *",$name,"* ]]; then
+    return 1
+  fi
   if [ -f "$dir/metrics.json" ]; then
     echo "validate: $name/$label done before (delete $dir/metrics.json to redo)"
     return 1
