@@ -192,8 +192,7 @@ void Reflection::warn(const std::string& message) const {
 
 void Reflection::sample(const ParticleStore& ps, double time) {
   const bool keep = time >= t0_ - 1e-12 && time <= t1_ + 1e-12;
-  for (std::size_t g = 0; g < gauges_.size(); ++g)
-    surfaceColumn(ps, gauges_[g].x(), gauges_[g].y(), surface_, column_[g]);
+  surfaceColumns(ps, gauges_, surface_, column_);
   gatherColumns(column_, context().comm);  // the whole columns, from every process
   const double dx = ps.dx > 0 ? ps.dx : surface_.h / 1.5;
   if (etaFile_) etaFile_->beginRow(time);

@@ -71,6 +71,39 @@ void surfaceColumn(const ParticleStore& ps, double xg, double yg, const SurfaceS
   }
 }
 
+void surfaceColumns(const ParticleStore& ps, const std::vector<Vec3>& gauges, const SurfaceSettings& s,
+                    std::vector<std::vector<double>>& columns, bool threads) {
+  const double reach = 2 * s.h, r2max = reach * reach;
+  std::vector<double> xs(gauges.size());
+  for (std::size_t g = 0; g < gauges.size(); ++g) xs[g] = gauges[g].x();
+  std::sort(xs.begin(), xs.end());
+  const auto nearSomeGauge = [&](double x) {
+    const auto it = std::lower_bound(xs.begin(), xs.end(), x - reach);
+    return it != xs.end() && *it <= x + reach;
+  };
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < ps.owned(); ++i) {
+    if (ps.type[i] != 0) continue;
+    const double x = ps.x[i];
+    if (nearSomeGauge(x) || (s.periodX > 0 && (nearSomeGauge(x - s.periodX) || nearSomeGauge(x + s.periodX))))
+      near.push_back(i);
+  }
+  columns.resize(gauges.size());
+  const long n = long(gauges.size());
+#pragma omp parallel for schedule(dynamic) if (threads)
+  for (long g = 0; g < n; ++g) {
+    std::vector<double>& col = columns[std::size_t(g)];
+    col.clear();
+    const double xg = gauges[std::size_t(g)].x(), yg = gauges[std::size_t(g)].y();
+    for (const std::size_t i : near) {  // as surfaceColumn, in the same order
+      const double ex = periodicOffset(ps.x[i], xg, s.periodX);
+      const double ey = s.dimension == 2 ? 0.0 : periodicOffset(ps.y[i], yg, s.periodY);
+      if (ex * ex + ey * ey >= r2max) continue;
+      col.insert(col.end(), {ex, ey, ps.z[i], double(ps.mass[i]) / double(ps.rho[i])});
+    }
+  }
+}
+
 void gatherColumns(std::vector<std::vector<double>>& columns, const Communicator* comm) {
   if (!comm || comm->size() == 1) return;
   // (count, values) per gauge, per process.
@@ -162,9 +195,7 @@ void SurfaceElevation::measure(const ParticleStore& ps) {
   const long n = long(gauges_.size());
   const bool threads = ps.size() * gauges_.size() >= parallelFrom;
   const SurfaceSettings s{h_, bedLevel_, highest_, dimension_, context().period.x(), context().period.y()};
-#pragma omp parallel for schedule(dynamic) if (threads)
-  for (long g = 0; g < n; ++g)
-    surfaceColumn(ps, gauges_[std::size_t(g)].x(), gauges_[std::size_t(g)].y(), s, column_[std::size_t(g)]);
+  surfaceColumns(ps, gauges_, s, column_, threads);
   gatherColumns(column_, context().comm);
   const double dx = ps.dx > 0 ? ps.dx : h_ / 1.5;
 #pragma omp parallel for schedule(dynamic) if (threads)

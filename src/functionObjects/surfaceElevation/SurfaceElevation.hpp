@@ -41,6 +41,11 @@ struct SurfaceSettings {
 // (x - xg, y - yg, z, V) quadruples (replacing `column`).
 void surfaceColumn(const ParticleStore& ps, double x, double y, const SurfaceSettings& s,
                    std::vector<double>& column);
+// surfaceColumn for many gauges at once: one pass over the particles keeps those within 2h in
+// x of some gauge (x sorted, binary search), then each column is cut from those alone, so the
+// cost is O(N + near x gauges) instead of O(N x gauges). The columns equal surfaceColumn's.
+void surfaceColumns(const ParticleStore& ps, const std::vector<Vec3>& gauges, const SurfaceSettings& s,
+                    std::vector<std::vector<double>>& columns, bool threads = false);
 // Every process's part of each column, appended in process order (collective; nothing to do
 // in a serial run, comm == nullptr).
 void gatherColumns(std::vector<std::vector<double>>& columns, const Communicator* comm);

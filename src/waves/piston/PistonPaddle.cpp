@@ -106,9 +106,10 @@ void PistonPaddle::prescribe(ParticleStore& ps, double t, double dt) {
     s.dimension = ctx_.dimension;
     s.periodX = ctx_.period.x();
     s.periodY = ctx_.period.y();
-    std::vector<std::vector<double>> columns(P);
-    for (std::size_t p = 0; p < P; ++p)
-      surfaceColumn(ps, front_[p] + X_[p] + gaugeOffset_, yc_[p], s, columns[p]);
+    std::vector<Vec3> at(P);
+    for (std::size_t p = 0; p < P; ++p) at[p] = Vec3(front_[p] + X_[p] + gaugeOffset_, yc_[p], 0);
+    std::vector<std::vector<double>> columns;
+    surfaceColumns(ps, at, s, columns);
     gatherColumns(columns, ctx_.comm);
     for (std::size_t p = 0; p < P; ++p) {
       // The ramped target elevation where eta_i is measured (x from the paddle's mean position).

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <random>
 #include <regex>
 #include <sstream>
 
@@ -161,4 +162,38 @@ TEST(SurfaceElevation, BadGaugeListIsAnError) {
   TempCase tc;
   EXPECT_THROW(gauges(tc, 2, 0.015, "(0.1 0 0.2)"), FatalIOError);
   EXPECT_THROW(gauges(tc, 2, 0.015, ""), FatalIOError);
+}
+
+// The many-gauge pass against one surfaceColumn per gauge (brute force): random fluid and
+// wall particles in a periodic 3D box, gauges on both sides of the seam, on a particle's x
+// and on a gauge's x ± 2h exactly; the columns must be equal element for element.
+TEST(SurfaceElevation, ManyGaugeColumnsEqualOneByOne) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  ParticleStore ps;
+  ps.dimension = 3;
+  ps.dx = 0.02;
+  const double L = 2, W = 1, h = 0.03;
+  for (int i = 0; i < 20000; ++i)
+    ps.push_back(L * u(rng), W * u(rng), 0.5 * u(rng), 0, 0, 0, 1000 + u(rng), 0, 0.008, ps.size(),
+                 i % 7 ? ParticleType::fluid : ParticleType::wall, 0);
+  ps.push_back(0.5 + 2 * h, 0.5, 0.2, 0, 0, 0, 1000, 0, 0.008, ps.size(), ParticleType::fluid, 0);
+  std::vector<Vec3> g{{0.5, 0.5, 0},     {0.01, 0.3, 0}, {1.995, 0.98, 0},
+                      {ps.x[5], 0.1, 0}, {0.5, 0.51, 0}, {1.2, 0.0, 0}};
+  for (int periodic = 0; periodic < 2; ++periodic) {
+    SurfaceSettings s;
+    s.h = h;
+    s.dimension = 3;
+    s.periodX = periodic ? L : 0;
+    s.periodY = periodic ? W : 0;
+    std::vector<std::vector<double>> many;
+    surfaceColumns(ps, g, s, many, true);
+    ASSERT_EQ(many.size(), g.size());
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      std::vector<double> one;
+      surfaceColumn(ps, g[k].x(), g[k].y(), s, one);
+      EXPECT_FALSE(one.empty()) << "gauge " << k;
+      EXPECT_EQ(many[k], one) << "gauge " << k << (periodic ? " (periodic)" : "");
+    }
+  }
 }
