@@ -179,14 +179,15 @@ void HaloExchange::update(const ParticleStore& ps, Pack&& pack, Unpack&& unpack,
     throw FatalError("HaloExchange: the store's ghosts (" + std::to_string(ps.ghosts) +
                      ") are not those of the halo plan (" + std::to_string(ghosts_) + "): rebuild first");
   const std::size_t P = std::size_t(comm_.size());
-  std::vector<std::vector<char>> send(P);
-  std::vector<std::uint64_t> expected(P, 0);
+  sendBuffers_.resize(P);  // kept between updates: no allocation once their sizes are reached
+  expectedBytes_.assign(P, 0);
   for (std::size_t r = 0; r < P; ++r) {
-    if (!sendIdx_[r].empty()) pack(r, sendIdx_[r], send[r]);
-    bytesSent_ += send[r].size();
-    expected[r] = recvIdx_[r].size() * bytesPerParticle;
+    sendBuffers_[r].clear();
+    if (!sendIdx_[r].empty()) pack(r, sendIdx_[r], sendBuffers_[r]);
+    bytesSent_ += sendBuffers_[r].size();
+    expectedBytes_[r] = recvIdx_[r].size() * bytesPerParticle;
   }
-  const auto recv = comm_.exchange(send, &expected);
+  const auto recv = comm_.exchange(sendBuffers_, &expectedBytes_);
   for (std::size_t r = 0; r < P; ++r)
     if (!recvIdx_[r].empty()) unpack(recvIdx_[r], recv[r].data());
 }

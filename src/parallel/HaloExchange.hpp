@@ -62,6 +62,8 @@ class HaloExchange final : public GhostExchange {
   std::vector<std::vector<std::uint32_t>> sendIdx_;   // per process: owned particles it sees
   std::vector<std::vector<std::uint32_t>> recvIdx_;   // per process: where its ghosts are here
   std::vector<std::uint32_t> inverse_;
+  std::vector<std::vector<char>> sendBuffers_;  // update(): per process, reused
+  std::vector<std::uint64_t> expectedBytes_;
   std::size_t ghosts_ = 0;  // ghosts the plan put in the store
   double seconds_ = 0;
   std::uint64_t bytesSent_ = 0, rebalances_ = 0, migrated_ = 0;
