@@ -16,3 +16,6 @@ vtk_module_autoinit(TARGETS sphbasin MODULES ${VTK_LIBRARIES})
 # keep IEEE semantics.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sph/BuiltSchemes.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fno-trapping-math;-funsafe-math-optimizations;-ffinite-math-only;-mrecip")
+# The sponge's pair pass: the same, for its vectorised square root and divides.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/waves/sponge/SpongeLayer.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math;-funsafe-math-optimizations;-ffinite-math-only;-mrecip")
