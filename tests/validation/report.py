@@ -7,6 +7,7 @@ resolutions and models run)."""
 import argparse
 import glob
 import json
+import math
 import os
 
 import matplotlib
@@ -81,7 +82,7 @@ ORDER = list(CASES)
 
 
 def fmt(v, f):
-    if v is None:
+    if v is None or (isinstance(v, float) and math.isnan(v)):  # not measured (a run that stopped early)
         return "-"
     try:
         return f.format(v)
