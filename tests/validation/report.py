@@ -69,7 +69,8 @@ CASES = {
         title="SPHERIC Test 2 (3D dam break on a box)", against="MARIN's experiment, gauges H2 and H4",
         error=("H2Rms", "H2 water height RMS difference [m]", 1),
         columns=[("H2Rms", "H2 RMS [m]", "{:.4f}"), ("H4Rms", "H4 RMS [m]", "{:.4f}"),
-                 ("H2MeanError", "H2 mean", "{:+.1%}"), ("H4MeanError", "H4 mean", "{:+.1%}")],
+                 ("H2MeanError", "H2 mean", "{:+.1%}"), ("H4MeanError", "H4 mean", "{:+.1%}"),
+                 ("p1PeakTimeError", "P1 first peak time", "{:+.1%}")],
         plots=["waterLevel.png"]),
     "plungingBreaker2D": dict(
         title="Plunging breaker on a 1:10 beach, 2D (stability)", against="stability only",

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """SPHERIC Test 2 (dam break on a box, issue 3): water heights H2 (x = 0.992 m) and H4
 (x = 2.638 m) from postProcessing/waterLevel/*/surfaceElevation.dat against the experiment.
-Prints the RMS difference, the arrival time at H2 and the mean heights; fails only if the
-run did not reach --end (a blow-up).
+Prints the RMS difference, the arrival time at H2, the mean heights and the time of P1's first
+peak (postProcessing/obstaclePressure); fails only if the run did not reach --end (a blow-up).
 
 usage: spheric.py CASE [--end 2] [--plot out.png]"""
 import argparse
@@ -46,6 +46,19 @@ for name in expH:
           f" experiment {e.mean():.4f} m; max sim {s.max():.3f}, experiment {e.max():.3f} m")
 arr = lambda t, h: t[np.argmax(h > 0.02)] if np.any(h > 0.02) else float("nan")
 print(f"  arrival at H2 (h > 0.02 m): sim {arr(sim[:, 0], sim[:, 2]):.3f} s, experiment {arr(exp[:, 0], exp[:, 10]):.3f} s")
+# P1 (on the box's face, 0.021 m up): the time of the first impact's peak, the largest pressure
+# before t = 1 s (issue 8: within 5 % of the experiment's).
+pfiles = sorted(glob.glob(os.path.join(a.case, "postProcessing", "obstaclePressure", "*", "p.dat")))
+if pfiles:
+    P = np.vstack([np.loadtxt(f, comments="#", ndmin=2) for f in pfiles])
+    P = P[np.argsort(P[:, 0])]
+if pfiles and P.ndim == 2 and P.shape[0] > 1 and P.shape[1] > 1 and P[0, 0] <= 1.0:
+    first = lambda t, p: t[np.argmax(np.where(t <= 1.0, p, -np.inf))]
+    tSim, tExp = first(P[:, 0], P[:, 1]), first(exp[:, 0], exp[:, 1])
+    figures["p1PeakTime"] = float(tSim)
+    figures["p1PeakTimeError"] = float(tSim / tExp - 1)
+    print(f"  P1 first peak: sim t = {tSim:.3f} s ({P[:, 1][P[:, 0] <= 1.0].max():.0f} Pa), experiment"
+          f" t = {tExp:.3f} s ({exp[:, 1][exp[:, 0] <= 1.0].max():.0f} Pa): {100 * (tSim / tExp - 1):+.1f} %")
 if a.plot:
     import matplotlib
     matplotlib.use("Agg")
