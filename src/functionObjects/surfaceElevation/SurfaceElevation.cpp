@@ -58,22 +58,29 @@ SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& di
     file_ = std::make_unique<ProbeFile>(outputDir() / "surfaceElevation.dat", "Gauge", gauges_, 2);
 }
 
+namespace {
+
+// Appends particle i to the column of the gauge (xg, yg) if it lies within 2h of its line.
+inline void addIfNear(const ParticleStore& ps, std::size_t i, double xg, double yg, const SurfaceSettings& s,
+                      std::vector<double>& col) {
+  const double ex = periodicOffset(ps.x[i], xg, s.periodX);
+  const double ey = s.dimension == 2 ? 0.0 : periodicOffset(ps.y[i], yg, s.periodY);
+  if (ex * ex + ey * ey >= 4 * s.h * s.h) return;
+  col.insert(col.end(), {ex, ey, ps.z[i], double(ps.mass[i]) / double(ps.rho[i])});
+}
+
+}  // namespace
+
 void surfaceColumn(const ParticleStore& ps, double xg, double yg, const SurfaceSettings& s,
                    std::vector<double>& col) {
-  const double r2max = 4 * s.h * s.h;
   col.clear();
-  for (std::size_t i = 0; i < ps.owned(); ++i) {
-    if (ps.type[i] != 0) continue;
-    const double ex = periodicOffset(ps.x[i], xg, s.periodX);
-    const double ey = s.dimension == 2 ? 0.0 : periodicOffset(ps.y[i], yg, s.periodY);
-    if (ex * ex + ey * ey >= r2max) continue;
-    col.insert(col.end(), {ex, ey, ps.z[i], double(ps.mass[i]) / double(ps.rho[i])});
-  }
+  for (std::size_t i = 0; i < ps.owned(); ++i)
+    if (ps.type[i] == 0) addIfNear(ps, i, xg, yg, s, col);
 }
 
 void surfaceColumns(const ParticleStore& ps, const std::vector<Vec3>& gauges, const SurfaceSettings& s,
                     std::vector<std::vector<double>>& columns, bool threads) {
-  const double reach = 2 * s.h, r2max = reach * reach;
+  const double reach = 2 * s.h;
   std::vector<double> xs(gauges.size());
   for (std::size_t g = 0; g < gauges.size(); ++g) xs[g] = gauges[g].x();
   std::sort(xs.begin(), xs.end());
@@ -95,12 +102,7 @@ void surfaceColumns(const ParticleStore& ps, const std::vector<Vec3>& gauges, co
     std::vector<double>& col = columns[std::size_t(g)];
     col.clear();
     const double xg = gauges[std::size_t(g)].x(), yg = gauges[std::size_t(g)].y();
-    for (const std::size_t i : near) {  // as surfaceColumn, in the same order
-      const double ex = periodicOffset(ps.x[i], xg, s.periodX);
-      const double ey = s.dimension == 2 ? 0.0 : periodicOffset(ps.y[i], yg, s.periodY);
-      if (ex * ex + ey * ey >= r2max) continue;
-      col.insert(col.end(), {ex, ey, ps.z[i], double(ps.mass[i]) / double(ps.rho[i])});
-    }
+    for (const std::size_t i : near) addIfNear(ps, i, xg, yg, s, col);  // in surfaceColumn's order
   }
 }
 
