@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "sph/Interactions.hpp"
+#include "sph/densityDiffusion/Antuono.hpp"
 #include "sph/densityDiffusion/Fourtakas.hpp"
 #include "sph/densityDiffusion/MolteniColagrossi.hpp"
 #include "sph/densityDiffusion/NoDensityDiffusion.hpp"
@@ -47,15 +48,19 @@ void addAll(std::vector<std::pair<std::string, Factory>>& v) {
   v.push_back(entry<Dim, WendlandC2, LaminarViscosity, NoDensityDiffusion, T>());
   v.push_back(entry<Dim, WendlandC2, LaminarViscosity, MolteniColagrossi, T>());
   v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Fourtakas, T>());
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Antuono, T>());
   v.push_back(entry<Dim, WendlandC2, ArtificialViscosity, NoDensityDiffusion, T>());
   v.push_back(entry<Dim, WendlandC2, ArtificialViscosity, MolteniColagrossi, T>());
   v.push_back(entry<Dim, WendlandC2, ArtificialViscosity, Fourtakas, T>());
+  v.push_back(entry<Dim, WendlandC2, ArtificialViscosity, Antuono, T>());
   v.push_back(entry<Dim, CubicSpline, LaminarViscosity, NoDensityDiffusion, T>());
   v.push_back(entry<Dim, CubicSpline, LaminarViscosity, MolteniColagrossi, T>());
   v.push_back(entry<Dim, CubicSpline, LaminarViscosity, Fourtakas, T>());
+  v.push_back(entry<Dim, CubicSpline, LaminarViscosity, Antuono, T>());
   v.push_back(entry<Dim, CubicSpline, ArtificialViscosity, NoDensityDiffusion, T>());
   v.push_back(entry<Dim, CubicSpline, ArtificialViscosity, MolteniColagrossi, T>());
   v.push_back(entry<Dim, CubicSpline, ArtificialViscosity, Fourtakas, T>());
+  v.push_back(entry<Dim, CubicSpline, ArtificialViscosity, Antuono, T>());
 }
 
 // The paper's models (Eq. 3-4, 8-9), Wendland C2 only: CSPM and SPS each with both viscosities
@@ -72,6 +77,10 @@ void addModels(std::vector<std::pair<std::string, Factory>>& v) {
   v.push_back(entry<Dim, WendlandC2, ArtificialViscosity, Fourtakas, T, NoKernelCorrection, SPS>());
   v.push_back(entry<Dim, WendlandC2, LaminarViscosity, NoDensityDiffusion, T, CSPM, SPS>());
   v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Fourtakas, T, CSPM, SPS>());
+  // Antuono's delta-SPH with the paper's models (laminar viscosity).
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Antuono, T, CSPM>());
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Antuono, T, NoKernelCorrection, SPS>());
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Antuono, T, CSPM, SPS>());
 }
 
 const std::vector<std::pair<std::string, Factory>>& table() {

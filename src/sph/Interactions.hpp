@@ -33,6 +33,7 @@
 #include "boundary/ModifiedDynamicBoundary.hpp"
 #include "sph/AlignedAllocator.hpp"
 #include "sph/CellList.hpp"
+#include "sph/CorrectionMatrix.hpp"
 #include "sph/ForceModel.hpp"
 #include "sph/GhostExchange.hpp"
 #include "sph/SimdMath.hpp"
@@ -47,12 +48,14 @@ template <class T>
 struct Stage {
   AlignedVector<T> x, y, z, vx, vy, vz, rho, P, m, V, fl, p;
   AlignedVector<T> tau[6];  // SPS only: neighbours' tau/rho^2, packed
+  AlignedVector<T> gr[3];   // Antuono only: neighbours' renormalised density gradients
   std::size_t capacity = 0;
-  void reserve(std::size_t n, int nTau) {
+  void reserve(std::size_t n, int nTau, int nGrad) {
     if (n <= capacity) return;
     capacity = n + n / 2;
     for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &P, &m, &V, &fl, &p}) v->resize(capacity);
     for (int k = 0; k < nTau; ++k) tau[k].resize(capacity);
+    for (int k = 0; k < nGrad; ++k) gr[k].resize(capacity);
   }
 };
 }  // namespace detail
@@ -63,7 +66,8 @@ class Interactions final : public ForceModel {
  public:
   static constexpr int kLanes = int(64 / sizeof(T));  // one AVX-512 register
   static constexpr int kSym = Dim == 2 ? 3 : 6;       // packed symmetric tensor
-  static constexpr bool kPrePass = Corr::active || Turb::active;
+  static constexpr bool kGrad = Diff<T>::gradient;    // Antuono: renormalised density gradient
+  static constexpr bool kPrePass = Corr::active || Turb::active || kGrad;
   static constexpr bool kFluidFlag = Diff<T>::active || Turb::active;
 
   explicit Interactions(const PairParams& prm)
@@ -95,11 +99,12 @@ class Interactions final : public ForceModel {
       boundaryPass(ps, cells, rates, dbc_, st, halo);
     if constexpr (kPrePass) {
       prePass(ps, cells, st);
-      if constexpr (Turb::active)
+      if constexpr (Turb::active || kGrad)
         if (halo) {
           std::vector<std::vector<real>*> f;
           for (auto& v : tau_) f.push_back(&v);
-          halo->updateFields(ps, f);  // ghosts' tau/rho^2 from their owners
+          for (auto& v : gradRho_) f.push_back(&v);
+          halo->updateFields(ps, f);  // ghosts' tau/rho^2 and density gradients from their owners
         }
     }
     fluidPass(ps, cells, rates, st);
@@ -110,13 +115,14 @@ class Interactions final : public ForceModel {
   // Stages the candidates of `cell` that may lie within 2h of one of its particles: the cell's
   // particles are within s/2 of the cell box (skin bookkeeping), so a candidate is kept when
   // it is within 2h of the box grown by s/2. Returns the padded count.
-  // Pre: for pass 2b, which reads positions, volumes, velocities (SPS) and the fluid flag only.
+  // Pre: for pass 2b, which reads positions, volumes, velocities (SPS), densities (Antuono) and
+  // the fluid flag only.
   template <bool FluidOnly, bool Pre = false>
   int stage(const ParticleStore& ps, const CellList& cells, std::uint32_t cell, detail::Stage<T>& s,
             const std::array<double, 3>& c) const {
     std::size_t total = 0;
     cells.forEachRange(cell, [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
-    s.reserve(total + std::size_t(kLanes) + 1, Turb::active ? kSym : 0);
+    s.reserve(total + std::size_t(kLanes) + 1, Turb::active ? kSym : 0, kGrad ? 3 : 0);
     const double hb = 0.5 * cells.cellSize() + 0.5 * prm_.skin;
     const double sup2 = 4.0 * prm_.h * prm_.h;
     const double *px = ps.x.data(), *py = ps.y.data(), *pz = ps.z.data();
@@ -145,6 +151,13 @@ class Interactions final : public ForceModel {
 #pragma omp simd
             for (int k = 0; k < len; ++k) st[k] = T(q[k]);
           }
+        if constexpr (kGrad && !Pre)
+          for (int t = 0; t < Dim; ++t) {
+            T* __restrict sg = s.gr[t].data() + n;
+            const real* __restrict q = gradRho_[std::size_t(t)].data() + b;
+#pragma omp simd
+            for (int k = 0; k < len; ++k) sg[k] = T(q[k]);
+          }
 #pragma omp simd
         for (int k = 0; k < len; ++k) {
           sx[k] = T(qx[k] - c[0]);
@@ -155,8 +168,8 @@ class Interactions final : public ForceModel {
             svz[k] = T(uz[k]);
             if constexpr (Dim == 3) svy[k] = T(uy[k]);
           }
+          if constexpr (!Pre || kGrad) srho[k] = T(qrho[k]);
           if constexpr (!Pre) {
-            srho[k] = T(qrho[k]);
             sm[k] = T(qm[k]);
             sP[k] = T(P[k]);
           }
@@ -209,6 +222,8 @@ class Interactions final : public ForceModel {
       s.m[k] = s.V[k] = s.P[k] = s.p[k] = s.fl[k] = T(0);
       if constexpr (Turb::active)
         for (int t = 0; t < kSym; ++t) s.tau[t][k] = T(0);
+      if constexpr (kGrad)
+        for (int t = 0; t < Dim; ++t) s.gr[t][k] = T(0);
     }
     return nPad;
   }
@@ -313,8 +328,11 @@ class Interactions final : public ForceModel {
   // inverted with the fallback of CSPM.hpp, and the velocity gradient
   // G_i = sum_j V_j (u_j - u_i) (x) grad~_i W_ij = G_raw L_i^{-1} (L_i is symmetric), the wall
   // distance l_v, nu_t and tau/rho^2 (Eq. 8-9). Neighbours: fluid and boundary particles.
+  // Antuono: the renormalised density gradient, L and the sum over fluid neighbours only.
   void prePass(ParticleStore& ps, const CellList& cells, ForceStats& st) {
     const std::size_t np = ps.size();
+    if constexpr (kGrad)
+      for (auto& v : gradRho_) v.assign(np, real(0));
     if constexpr (Corr::active)
       for (auto& v : Linv_) v.assign(np, real(0));
     real* nuT = nullptr;
@@ -346,17 +364,18 @@ class Interactions final : public ForceModel {
         const int n = stage<false, true>(ps, cells, cell, s, c);
         const T* __restrict sx = s.x.data(), * __restrict sy = s.y.data(), * __restrict sz = s.z.data();
         const T* __restrict svx = s.vx.data(), * __restrict svy = s.vy.data(), * __restrict svz = s.vz.data();
-        const T* __restrict sV = s.V.data(), * __restrict sfl = s.fl.data();
+        const T* __restrict sV = s.V.data(), * __restrict sfl = s.fl.data(), * __restrict srho = s.rho.data();
         for (std::uint32_t i = b; i < e; ++i) {
           if (type[i] != 0) continue;
           const T xi = T(px[i] - c[0]), yi = T(py[i] - c[1]), zi = T(pz[i] - c[2]);
-          const T vxi = T(vx[i]), vyi = T(vy[i]), vzi = T(vz[i]);
+          const T vxi = T(vx[i]), vyi = T(vy[i]), vzi = T(vz[i]), rhoi = T(rho[i]);
           // L packed (xx, xy, xz, yy, yz, zz); G row-major over (x, y, z) (2D: y terms unused).
           T lxx = 0, lxy = 0, lxz = 0, lyy = 0, lyz = 0, lzz = 0;
           T gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
+          T fxx = 0, fxy = 0, fxz = 0, fyy = 0, fyz = 0, fzz = 0, dgx = 0, dgy = 0, dgz = 0;  // Antuono
           T lv2 = far2;
 #pragma omp simd reduction(+ : lxx, lxy, lxz, lyy, lyz, lzz, gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz) \
-    reduction(min : lv2)
+    reduction(+ : fxx, fxy, fxz, fyy, fyz, fzz, dgx, dgy, dgz) reduction(min : lv2)
           for (int k = 0; k < n; ++k) {
             const T drx = xi - sx[k], drz = zi - sz[k];
             T r2 = drx * drx + drz * drz, dry = 0;
@@ -393,6 +412,38 @@ class Interactions final : public ForceModel {
               }
               const T d2 = sfl[k] > T(0) || r2 >= sup2 ? far2 : r2;  // l_v: boundary neighbours in 2h
               lv2 = lv2 < d2 ? lv2 : d2;
+            }
+            if constexpr (kGrad) {
+              // Fluid neighbours: L (Eq. 4) and sum_j (rho_j - rho_i) V_j F r_ij.
+              const T wf = w * sfl[k], dr = (srho[k] - rhoi) * wf;
+              fxx -= wf * drx * drx;
+              fxz -= wf * drx * drz;
+              fzz -= wf * drz * drz;
+              dgx += dr * drx;
+              dgz += dr * drz;
+              if constexpr (Dim == 3) {
+                fxy -= wf * drx * dry;
+                fyy -= wf * dry * dry;
+                fyz -= wf * dry * drz;
+                dgy += dr * dry;
+              }
+            }
+          }
+          if constexpr (kGrad) {
+            double L[kSym], M[kSym];
+            if constexpr (Dim == 2) {
+              L[0] = double(fxx), L[1] = double(fxz), L[2] = double(fzz);
+              invertCorrectionMatrix<2>(L, M, Diff<T>::minDeterminant, Diff<T>::maxCondition);
+              gradRho_[0][i] = real(M[0] * double(dgx) + M[1] * double(dgz));
+              gradRho_[1][i] = real(M[1] * double(dgx) + M[2] * double(dgz));
+            } else {
+              L[0] = double(fxx), L[1] = double(fxy), L[2] = double(fxz);
+              L[3] = double(fyy), L[4] = double(fyz), L[5] = double(fzz);
+              invertCorrectionMatrix<3>(L, M, Diff<T>::minDeterminant, Diff<T>::maxCondition);
+              const double ga = double(dgx), gb = double(dgy), gc = double(dgz);
+              gradRho_[0][i] = real(M[0] * ga + M[1] * gb + M[2] * gc);
+              gradRho_[1][i] = real(M[1] * ga + M[3] * gb + M[4] * gc);
+              gradRho_[2][i] = real(M[2] * ga + M[4] * gb + M[5] * gc);
             }
           }
           double inv[kSym];  // L_i^{-1} packed, I without CSPM or on fallback
@@ -474,6 +525,8 @@ class Interactions final : public ForceModel {
         const T* __restrict svx = s.vx.data(), * __restrict svy = s.vy.data(), * __restrict svz = s.vz.data();
         const T* __restrict srho = s.rho.data(), * __restrict sV = s.V.data(), * __restrict sP = s.P.data();
         const T* __restrict sm = s.m.data(), * __restrict sfl = s.fl.data();
+        const T* __restrict sg0 = s.gr[0].data(), * __restrict sg1 = s.gr[1].data(),
+                            * __restrict sg2 = s.gr[2].data();  // Antuono (2D: x, z)
         const T* __restrict st0 = s.tau[0].data(), * __restrict st1 = s.tau[1].data(),
                             * __restrict st2 = s.tau[2].data(), * __restrict st3 = s.tau[3].data(),
                             * __restrict st4 = s.tau[4].data(), * __restrict st5 = s.tau[5].data();
@@ -494,6 +547,11 @@ class Interactions final : public ForceModel {
           const T vxi = T(vx[i]), vyi = T(vy[i]), vzi = T(vz[i]);
           const T rhoi = T(rho[i]), Pi = T(P[i]);
           const T Ki = diff.hydrostaticFactor(rho[i], p[i]);
+          T gi0 = 0, gi1 = 0, gi2 = 0;  // Antuono: <grad rho>^L_i (2D: x, z)
+          if constexpr (kGrad) {
+            gi0 = T(gradRho_[0][i]), gi1 = T(gradRho_[1][i]);
+            if constexpr (Dim == 3) gi2 = T(gradRho_[2][i]);
+          }
           T sax = 0, say = 0, saz = 0, sdr = 0, sdrc = 0, sdd = 0, smu = 0;
 #pragma omp simd reduction(+ : sax, say, saz, sdr, sdrc, sdd) reduction(max : smu)
           for (int k = 0; k < n; ++k) {
@@ -528,10 +586,10 @@ class Interactions final : public ForceModel {
             }
             const T rhoSum = rhoi + srho[k];
             const T invD = T(1) / ((r2 + eta2) * rhoSum);
-            const T invR = invD * rhoSum;              // 1/(r^2 + eta^2)
-            sdr += sV[k] * udotr * F;  // Eq. 11, plain gradient
+            const T invR = invD * rhoSum;                           // 1/(r^2 + eta^2)
+            sdr += sV[k] * udotr * F;                               // Eq. 11, plain gradient
             if constexpr (Corr::active) sdrc += sV[k] * uDotG * F;  // Eq. 11, corrected
-            T cu = 0, cr = -(Pi + sP[k]) * sm[k] * F;  // Eq. 12, pressure
+            T cu = 0, cr = -(Pi + sP[k]) * sm[k] * F;               // Eq. 12, pressure
             visc.add(sm[k], F, rDotG, udotr, invD, cu, cr);
             sax += cr * rtx + cu * dvx;
             saz += cr * rtz + cu * dvz;
@@ -552,9 +610,19 @@ class Interactions final : public ForceModel {
               }
             }
             if constexpr (Diff<T>::active) {
-              T gdotr = gx * drx + gz * drz;
-              if constexpr (Dim == 3) gdotr += gy * dry;
-              sdd += diff.term(rhoi, srho[k], sV[k], sfl[k], F, r2 * invR, gdotr, Ki);
+              T lin = 0;  // the part of rho_j - rho_i not diffused
+              if constexpr (Diff<T>::hydrostatic) {
+                lin = gx * drx + gz * drz;
+                if constexpr (Dim == 3) lin += gy * dry;
+                lin *= Ki;
+              }
+              if constexpr (kGrad) {
+                if constexpr (Dim == 2)
+                  lin = T(0.5) * ((gi0 + sg0[k]) * drx + (gi1 + sg1[k]) * drz);
+                else
+                  lin = T(0.5) * ((gi0 + sg0[k]) * drx + (gi1 + sg1[k]) * dry + (gi2 + sg2[k]) * drz);
+              }
+              sdd += diff.term(rhoi, srho[k], sV[k], sfl[k], F, r2 * invR, lin);
             }
             const T mu = r2 < sup2 ? std::abs(udotr) * invR : T(0);
             smu = smu > mu ? smu : mu;
@@ -586,6 +654,7 @@ class Interactions final : public ForceModel {
   std::vector<real> V_, P_, pNew_;
   std::array<std::vector<real>, Corr::active ? kSym : 0> Linv_;  // CSPM: L_i^{-1} packed, per particle
   std::array<std::vector<real>, Turb::active ? kSym : 0> tau_;  // SPS: tau_i/rho_i^2 packed (ghosts: owners')
+  std::array<std::vector<real>, kGrad ? Dim : 0> gradRho_;      // Antuono: <grad rho>^L_i (2D: x, z)
   std::vector<detail::Stage<T>> stages_;
 };
 

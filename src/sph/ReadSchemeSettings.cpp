@@ -57,10 +57,10 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
       chooseModel(d, "viscosity", {ViscosityType::laminar, ViscosityType::artificial}, s.viscosity, sub);
   if (sub && s.viscosity == ViscosityType::artificial) s.alpha = positive(*sub, "alpha", s.alpha, true);
 
-  s.densityDiffusion = chooseModel(
-      d, "densityDiffusion",
-      {DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi, DensityDiffusionType::Fourtakas},
-      s.densityDiffusion, sub);
+  s.densityDiffusion = chooseModel(d, "densityDiffusion",
+                                   {DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi,
+                                    DensityDiffusionType::Fourtakas, DensityDiffusionType::Antuono},
+                                   s.densityDiffusion, sub);
   if (sub && s.densityDiffusion != DensityDiffusionType::none)
     s.delta = positive(*sub, "delta", s.delta, true);
 

@@ -33,6 +33,8 @@ const char* toName(DensityDiffusionType d) {
       return "MolteniColagrossi";
     case DensityDiffusionType::Fourtakas:
       return "Fourtakas";
+    case DensityDiffusionType::Antuono:
+      return "Antuono";
   }
   return "?";
 }
@@ -49,9 +51,9 @@ ViscosityType viscosityFromName(const std::string& w) {
   return fromName(w, "viscosity", {ViscosityType::laminar, ViscosityType::artificial});
 }
 DensityDiffusionType densityDiffusionFromName(const std::string& w) {
-  return fromName(
-      w, "densityDiffusion",
-      {DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi, DensityDiffusionType::Fourtakas});
+  return fromName(w, "densityDiffusion",
+                  {DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi,
+                   DensityDiffusionType::Fourtakas, DensityDiffusionType::Antuono});
 }
 BoundaryType boundaryFromName(const std::string& w) {
   return fromName(w, "boundary", {BoundaryType::modifiedDBC, BoundaryType::DBC});

@@ -10,7 +10,7 @@ namespace sph {
 
 enum class KernelType { WendlandC2, cubicSpline };
 enum class ViscosityType { laminar, artificial };
-enum class DensityDiffusionType { none, MolteniColagrossi, Fourtakas };
+enum class DensityDiffusionType { none, MolteniColagrossi, Fourtakas, Antuono };
 enum class BoundaryType { modifiedDBC, DBC };
 enum class KernelCorrectionType { none, CSPM };  // Eq. 3-4
 enum class TurbulenceType { none, SPS };         // Eq. 8-9

@@ -12,6 +12,7 @@ template <class T>
 struct Fourtakas {
   static constexpr const char* name = "Fourtakas";
   static constexpr bool active = true;
+  static constexpr bool hydrostatic = true, gradient = false;  // lin = K_i g . r_ij
   T coef;
   double rho0, gamma, B;
   explicit Fourtakas(const PairParams& p)
@@ -19,8 +20,8 @@ struct Fourtakas {
   T coefficient() const { return coef; }
   // K_i = rho0 / c_i^2, so rho^H_ji = -K_i g . r_ij.
   T hydrostaticFactor(double rhoi, double pi) const { return T(rho0 * rhoi / (gamma * (B + pi))); }
-  T term(T rhoi, T rhoj, T Vj, T fluidj, T F, T r2invR, T gdotr, T K) const {
-    return (rhoj - rhoi + K * gdotr) * F * r2invR * Vj * fluidj;
+  T term(T rhoi, T rhoj, T Vj, T fluidj, T F, T r2invR, T lin) const {
+    return (rhoj - rhoi + lin) * F * r2invR * Vj * fluidj;
   }
 };
 

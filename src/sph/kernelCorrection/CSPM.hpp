@@ -16,8 +16,7 @@
 // t = 0.3 s, docs/models.md).
 // Eq. 3 (the Shepard-corrected kernel) is not needed: W itself enters only the modified DBC
 // (Eq. 14), which is already normalised.
-#include <cmath>
-
+#include "sph/CorrectionMatrix.hpp"
 #include "sph/ForceModel.hpp"
 
 namespace sph {
@@ -31,36 +30,7 @@ struct CSPM {
   // Packed symmetric L -> L^{-1}; false (and inv = I) when the fallback applies.
   template <int Dim>
   bool invert(const double (&L)[Dim == 2 ? 3 : 6], double (&inv)[Dim == 2 ? 3 : 6]) const {
-    constexpr int n = Dim == 2 ? 3 : 6;
-    double det, norm2 = 0, inorm2 = 0;
-    double a[n];
-    if constexpr (Dim == 2) {
-      const double xx = L[0], xz = L[1], zz = L[2];
-      det = xx * zz - xz * xz;
-      a[0] = zz, a[1] = -xz, a[2] = xx;  // adjugate
-      norm2 = xx * xx + 2 * xz * xz + zz * zz;
-      inorm2 = a[0] * a[0] + 2 * a[1] * a[1] + a[2] * a[2];
-    } else {
-      const double xx = L[0], xy = L[1], xz = L[2], yy = L[3], yz = L[4], zz = L[5];
-      a[0] = yy * zz - yz * yz;
-      a[1] = xz * yz - xy * zz;
-      a[2] = xy * yz - xz * yy;
-      a[3] = xx * zz - xz * xz;
-      a[4] = xy * xz - xx * yz;
-      a[5] = xx * yy - xy * xy;
-      det = xx * a[0] + xy * a[1] + xz * a[2];
-      norm2 = xx * xx + yy * yy + zz * zz + 2 * (xy * xy + xz * xz + yz * yz);
-      inorm2 = a[0] * a[0] + a[3] * a[3] + a[5] * a[5] + 2 * (a[1] * a[1] + a[2] * a[2] + a[4] * a[4]);
-    }
-    // |L|_F |L^-1|_F = |L|_F |adj L|_F / det.
-    const bool ok = det > minDet && std::sqrt(norm2 * inorm2) <= maxCond * det;
-    for (int k = 0; k < n; ++k) inv[k] = ok ? a[k] / det : 0.0;
-    if (!ok) {
-      inv[0] = 1;
-      inv[Dim == 2 ? 2 : 3] = 1;
-      inv[n - 1] = 1;
-    }
-    return ok;
+    return invertCorrectionMatrix<Dim>(L, inv, minDet, maxCond);
   }
 };
 

@@ -294,6 +294,24 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
           tau[i][c][d] = (2 * nuT * S[c][d] - (c == d ? 2.0 / 3.0 * k : 0.0)) / rho[i];  // Eq. 8 / rho
     out.nuT[ps.id[i]] = nuT;
   }
+  // Antuono: <grad rho>^L_i = L_i^{-1} sum_j (rho_j - rho_i) grad_i W_ij V_j, fluid neighbours.
+  const bool antuono = s.densityDiffusion == DensityDiffusionType::Antuono;
+  std::vector<V3> gradRho(n, V3{0, 0, 0});
+  for (std::size_t i = 0; i < n && antuono; ++i) {
+    if (!fluid[i]) continue;
+    M3 L{};
+    V3 sum{0, 0, 0};
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!fluid[j]) continue;
+      const V3 gW = K.grad(sub(r[i], r[j])), rji = sub(r[j], r[i]);
+      for (int c = 0; c < 3; ++c) {
+        sum[c] += (rho[j] - rho[i]) * gW[c] * Vol[j];
+        for (int d = 0; d < 3; ++d) L[c][d] += Vol[j] * rji[c] * gW[d];
+      }
+    }
+    bool fb = false;
+    gradRho[i] = mul(cspmInverse(L, s.dimension, 0.01, 25, fb), sum);
+  }
   // Fluid particles: Eq. 11, Eq. 12 with the chosen viscosity, density diffusion.
   for (std::size_t i = 0; i < n; ++i) {
     if (!fluid[i]) continue;
@@ -333,6 +351,9 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
         double drho = rho[j] - rho[i];
         if (s.densityDiffusion == DensityDiffusionType::Fourtakas)
           drho -= rho0 * dot(g, sub(r[j], r[i])) / ci2;
+        // Antuono: rho_j - rho_i - 1/2 (<grad rho>_i + <grad rho>_j) . (r_j - r_i).
+        if (antuono)
+          for (int d = 0; d < 3; ++d) drho -= 0.5 * (gradRho[i][d] + gradRho[j][d]) * (r[j][d] - r[i][d]);
         const double td = 2 * s.delta * h * s.c0 * drho * dot(sub(r[j], r[i]), gW0) * Vol[j] / (r2 + eta2);
         dd += td;
         ddMag += std::abs(td);
@@ -373,7 +394,8 @@ std::vector<Combo> modelCombos() {
   std::vector<Combo> v;
   for (int dim : {2, 3})
     for (auto visc : {ViscosityType::laminar, ViscosityType::artificial})
-      for (auto diff : {DensityDiffusionType::none, DensityDiffusionType::Fourtakas})
+      for (auto diff :
+           {DensityDiffusionType::none, DensityDiffusionType::Fourtakas, DensityDiffusionType::Antuono})
         for (auto bnd : {BoundaryType::modifiedDBC, BoundaryType::DBC})
           for (auto prec : {PairPrecision::double_, PairPrecision::single})
             for (auto [corr, turb] : {std::pair{KernelCorrectionType::CSPM, TurbulenceType::none},
@@ -382,6 +404,7 @@ std::vector<Combo> modelCombos() {
               if (turb == TurbulenceType::SPS && corr == KernelCorrectionType::CSPM &&
                   visc != ViscosityType::laminar)
                 continue;
+              if (diff == DensityDiffusionType::Antuono && visc != ViscosityType::laminar) continue;
               v.push_back({dim, KernelType::WendlandC2, visc, diff, bnd, prec, corr, turb});
             }
   return v;
@@ -453,7 +476,7 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(KernelType::WendlandC2, KernelType::cubicSpline),
                        ::testing::Values(ViscosityType::laminar, ViscosityType::artificial),
                        ::testing::Values(DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi,
-                                         DensityDiffusionType::Fourtakas),
+                                         DensityDiffusionType::Fourtakas, DensityDiffusionType::Antuono),
                        ::testing::Values(BoundaryType::modifiedDBC, BoundaryType::DBC),
                        ::testing::Values(PairPrecision::double_, PairPrecision::single)),
     [](const ::testing::TestParamInfo<ComboTuple>& info) { return comboName(toCombo(info.param)); });
@@ -481,7 +504,7 @@ TEST(InteractionsReference, TermsAreSignificant) {
     }
     return worst;
   };
-  SchemeSettings mdbc = s, art = s, inviscid = s, mc = s, fo = s, cspm = s, sps = s;
+  SchemeSettings mdbc = s, art = s, inviscid = s, mc = s, fo = s, an = s, cspm = s, sps = s;
   cspm.kernelCorrection = KernelCorrectionType::CSPM;
   sps.turbulence = TurbulenceType::SPS;
   EXPECT_GT(maxRelDiff(s, cspm, false), 1e-3) << "CSPM correction (Eq. 4), momentum";
@@ -501,6 +524,49 @@ TEST(InteractionsReference, TermsAreSignificant) {
   EXPECT_GT(maxRelDiff(s, mc, true), 1e-3) << "Molteni-Colagrossi diffusion";
   // Fourtakas differs from Molteni-Colagrossi by the hydrostatic part only (small by nature).
   EXPECT_GT(maxRelDiff(mc, fo, true), 1e-4) << "Fourtakas hydrostatic part";
+  an.densityDiffusion = DensityDiffusionType::Antuono;
+  EXPECT_GT(maxRelDiff(mc, an, true), 1e-3) << "Antuono renormalised-gradient part";
+}
+
+// Antuono's delta-SPH leaves a linear density field alone everywhere, the free surface and the
+// block's corners included (L^{-1} makes the gradient exact), where Molteni-Colagrossi diffuses
+// it: a block of fluid at rest, rho = rho0 (1 + a . r), no walls, no gravity.
+TEST(InteractionsDiffusion, AntuonoKeepsALinearDensityField) {
+  const ScopedThreads oneThread(1);
+  for (int dim : {2, 3}) {
+    SchemeSettings s =
+        settingsFor({dim, KernelType::WendlandC2, ViscosityType::laminar, DensityDiffusionType::Antuono,
+                     BoundaryType::modifiedDBC, PairPrecision::double_});
+    s.hCoef = 1.5;
+    s.gravity = {0, 0, 0};
+    const V3 a = {0.3, dim == 3 ? -0.2 : 0.0, 0.5};  // [1/m]: a 0.5 % density change over the block
+    ParticleStore ps;
+    const int nx = dim == 2 ? 16 : 8, ny = dim == 2 ? 1 : 8, nz = dim == 2 ? 10 : 8;
+    std::uint64_t id = 1;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const V3 x = {(i + 0.5) * s.dx, dim == 3 ? (j + 0.5) * s.dx : 0.0, (k + 0.5) * s.dx};
+          const double rho = 1000 * (1 + dot(a, x));
+          ps.push_back(x[0], x[1], x[2], 0, 0, 0, real(rho), 0, real(rho * std::pow(s.dx, dim)), id++,
+                       ParticleType::fluid, 0);
+        }
+    auto worst = [&](DensityDiffusionType d) {
+      SchemeSettings t = s;
+      t.densityDiffusion = d;
+      ParticleStore q = ps;
+      auto scheme = Scheme::create(t);
+      scheme->evaluateForces(q);
+      double w = 0;
+      for (real v : scheme->rates().drho) w = std::max(w, std::abs(double(v)));
+      return w;
+    };
+    // The scale: Molteni-Colagrossi's rate at the surface, 2 delta c0 rho0 |a| ~ 10^4 kg/m3/s.
+    const double mc = worst(DensityDiffusionType::MolteniColagrossi),
+                 an = worst(DensityDiffusionType::Antuono);
+    EXPECT_GT(mc, 1e3) << dim << "D";
+    EXPECT_LT(an, 1e-9 * mc) << dim << "D: Antuono diffuses a linear field";
+  }
 }
 
 // A pair of fluid particles, no gravity: m_i a_i + m_j a_j = 0 (Eq. 12 is antisymmetric) to round-off.
@@ -631,7 +697,7 @@ TEST(InteractionsCreate, BuiltCombinationsAndErrors) {
     for (auto k : {KernelType::WendlandC2, KernelType::cubicSpline})
       for (auto v : {ViscosityType::laminar, ViscosityType::artificial})
         for (auto d : {DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi,
-                       DensityDiffusionType::Fourtakas})
+                       DensityDiffusionType::Fourtakas, DensityDiffusionType::Antuono})
           for (auto p : {PairPrecision::single, PairPrecision::double_}) {
             SchemeSettings s = settingsFor({dim, k, v, d, BoundaryType::modifiedDBC, p});
             EXPECT_TRUE(names.count(s.combinationName())) << s.combinationName();
