@@ -7,7 +7,8 @@
 // items_per_second: particles per second of evaluation; time_per_particle: wall time per
 // particle per evaluation (printed in ns). pairLoopModels: the same with the paper's models
 // (model 0: none, 1: CSPM, 2: SPS, 3: CSPM + SPS; single precision, laminar viscosity), for the
-// cost ratios of docs/models.md.
+// cost ratios of docs/models.md. pairLoopDiffusion: density diffusion 0: none, 1: Molteni-Colagrossi,
+// 2: Fourtakas, 3: Antuono (its renormalised density gradient is one more pass).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -68,7 +69,8 @@ const ParticleStore& block(int dim) {
   return dim == 2 ? b2 : b3;
 }
 
-void run(benchmark::State& state, int dim, bool dbl, int threads, int model) {
+void run(benchmark::State& state, int dim, bool dbl, int threads, int model,
+         DensityDiffusionType diff = DensityDiffusionType::none) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   SchemeSettings s;
@@ -78,6 +80,7 @@ void run(benchmark::State& state, int dim, bool dbl, int threads, int model) {
   s.precision = dbl ? PairPrecision::double_ : PairPrecision::single;
   if (model & 1) s.kernelCorrection = KernelCorrectionType::CSPM;
   if (model & 2) s.turbulence = TurbulenceType::SPS;
+  s.densityDiffusion = diff;
   auto scheme = Scheme::create(s);
   ParticleStore ps = block(dim);
   scheme->evaluateForces(ps);  // sorts the store and builds the cells (not timed)
@@ -101,6 +104,12 @@ void pairLoop(benchmark::State& state) {
 void pairLoopModels(benchmark::State& state) {
   run(state, int(state.range(0)), false, 1, int(state.range(1)));
 }
+void pairLoopDiffusion(benchmark::State& state) {
+  constexpr DensityDiffusionType types[] = {DensityDiffusionType::none,
+                                            DensityDiffusionType::MolteniColagrossi,
+                                            DensityDiffusionType::Fourtakas, DensityDiffusionType::Antuono};
+  run(state, int(state.range(0)), false, 1, 0, types[state.range(1)]);
+}
 
 }  // namespace
 
@@ -112,6 +121,12 @@ BENCHMARK(pairLoop)
 
 BENCHMARK(pairLoopModels)
     ->ArgNames({"dim", "model"})
+    ->ArgsProduct({{2, 3}, {0, 1, 2, 3}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK(pairLoopDiffusion)
+    ->ArgNames({"dim", "diffusion"})
     ->ArgsProduct({{2, 3}, {0, 1, 2, 3}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

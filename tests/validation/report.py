@@ -38,6 +38,7 @@ CASES = {
         error=("rmsMisfit", "RMS misfit to Stokes 2nd order / H", 1),
         columns=[("heightErrorMean", "mean H error", "{:+.1%}"), ("heightErrorMax", "worst H error", "{:.1%}"),
                  ("rmsMisfit", "RMS / H", "{:.1%}"), ("decayPerWavelength", "decay per L", "{:.2%}"),
+                 ("decayCommonWindow", "decay per L, one window", "{:.2%}"),
                  ("driftMax", "level drift / H", "{:.2%}"), ("reflection", "K_R", "{:.3f}"),
                  ("spongeHeight", "H in sponge / H", "{:.1%}")]),
     "regularWaves2D-models": dict(
@@ -45,6 +46,13 @@ CASES = {
         error=("rmsMisfit", "RMS misfit to Stokes 2nd order / H", 1),
         columns=[("heightErrorMean", "mean H error", "{:+.1%}"), ("rmsMisfit", "RMS / H", "{:.1%}"),
                  ("decayPerWavelength", "decay per L", "{:.2%}"), ("reflection", "K_R", "{:.3f}"),
+                 ("velocityError1", "u amp. z = 0.25", "{:+.1%}")]),
+    "regularWaves2D-dissipation": dict(
+        title="Regular waves, 2D flume: where the height goes (one change each from the tutorial)",
+        against="Stokes 2nd order",
+        error=("rmsMisfit", "RMS misfit to Stokes 2nd order / H", 1),
+        columns=[("heightErrorMean", "mean H error", "{:+.1%}"), ("decayPerWavelength", "decay per L", "{:.2%}"),
+                 ("decayCommonWindow", "decay per L, one window", "{:.2%}"),
                  ("velocityError1", "u amp. z = 0.25", "{:+.1%}")]),
     "waveBasin3D": dict(
         title="3D wave basin, 2 m wide, periodic sides: uniformity across the width",

@@ -103,13 +103,33 @@ wavesLadder() {  # END DX...: regular waves, window from 8 s (quick) or 10 s to 
 
 wavesModels() {  # DX END: the models' table of issue 6 (error and cost with each switched on)
   local dx=$1 end=$2 v
-  for v in "artificial Fourtakas none none" "laminar Fourtakas none none" "laminar Fourtakas CSPM none" \
-    "laminar none CSPM none" "laminar Fourtakas none SPS" "laminar none CSPM SPS" "laminar Fourtakas CSPM SPS"; do
+  for v in "artificial Fourtakas none none" "laminar Fourtakas none none" "laminar Antuono none none" \
+    "laminar Fourtakas CSPM none" "laminar none CSPM none" "laminar Fourtakas none SPS" "laminar none CSPM SPS" "laminar Fourtakas CSPM SPS"; do
     set -- $v
     run regularWaves2D-models "dx$dx-$1-$2-$3-$4" regularWaves2D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime $end" "setModels $v" || continue
     check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
   done
+}
+
+wavesDissipation() {  # DX END: where the height goes (docs/waves.md): one change each from the tutorial
+  local dx=$1 end=$2 f=constant/sphProperties
+  run regularWaves2D-dissipation "dx$dx-delta0.05" regularWaves2D "setKey system/setupDict dx $dx" \
+    "setKey system/controlDict endTime $end" "sed -i 's/^    delta  *0.1;/    delta       0.05;/' $f" &&
+    check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
+  run regularWaves2D-dissipation "dx$dx-delta0.02" regularWaves2D "setKey system/setupDict dx $dx" \
+    "setKey system/controlDict endTime $end" "sed -i 's/^    delta  *0.1;/    delta       0.02;/' $f" &&
+    check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
+  run regularWaves2D-dissipation "dx$dx-nu0" regularWaves2D "setKey system/setupDict dx $dx" \
+    "setKey system/controlDict endTime $end" "setKey constant/physicalProperties nu 0" &&
+    check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
+  run regularWaves2D-dissipation "dx$dx-cfl0.1" regularWaves2D "setKey system/setupDict dx $dx" \
+    "setKey system/controlDict endTime $end" "sed -i 's/^    cflNumber  *0.2;/    cflNumber   0.1;/' $f" &&
+    check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
+  run regularWaves2D-dissipation "dx$dx-hCoef2" regularWaves2D "setKey system/setupDict dx $dx" \
+    "setKey system/controlDict endTime $end" "setKey $f hCoef 2" &&
+    check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
+  return 0
 }
 
 cylinderCases() {  # DX CASE...: the paper's §6, A (H = 6 cm; force and moment within 10 %) and B (10 cm)
@@ -186,6 +206,7 @@ suite() {
       lobovskyLadder 0.0075 0.005 0.003
       wavesLadder 20 0.03 0.02 0.012
       wavesModels 0.02 20
+      wavesDissipation 0.02 20
       wavesLadder 60 0.02
       sphericLadder 2 0.0367 0.0275 0.0183
       sphericLadder 6 0.0275

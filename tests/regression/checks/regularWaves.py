@@ -113,6 +113,21 @@ def main():
     print("RMS misfit to Stokes 2nd order over x = %g-%g m (one phase %.3f rad): %.4f m = %.1f %% of H"
           % (a.xmin, a.xmax, phase, rms, 100 * rms / a.H))
     print("height decay along the flume: %.2f %% of H per wavelength" % decay)
+    # The same over one window for every gauge (from the farthest gauge's start): the windows
+    # above start later with x, so a height that changes in time would read as decay.
+    tc = a.ramp + a.xmax / cg + a.T
+    common = []
+    for i, x in enumerate(xs):
+        sel = (t >= tc) & (t <= t1)
+        if a.xmin <= x <= a.xmax and sel.sum() >= 10:
+            hs = heights(t[sel], data[sel, i + 1])
+            if len(hs):
+                common.append((x, hs.mean()))
+    decayCommon = float("nan")
+    if len(common) >= 2:
+        decayCommon = -100 * np.polyfit([x for x, _ in common], [h for _, h in common], 1)[0] * L / a.H
+        print("height decay over one window for all gauges (%.1f-%.1f s): %.2f %% of H per wavelength"
+              % (tc, t1, decayCommon))
     ok &= rms <= a.rms_tol * a.H
     # In the sponge the wave may be too small to cross zero cleanly: its height there is the
     # mean range per period over the gauge's window.
@@ -177,6 +192,7 @@ def main():
     steady = [Hm / a.H - 1 for x, Hm, _, _ in rows if a.xmin <= x <= a.xmax]
     metrics.save(a.json, heightErrorMax=float(max(abs(e) for e in steady)), heightErrorMean=float(np.mean(steady)),
                  rmsMisfit=float(rms / a.H), decayPerWavelength=float(decay / 100),
+                 decayCommonWindow=float(decayCommon / 100),
                  driftMax=float(max(abs(m) for x, _, m, _ in rows if a.xmin <= x <= a.xmax) / a.H),
                  spongeHeight=float(sponge[0] / a.H) if sponge else None, ok=bool(ok), **figures)
     print("regular waves:", "ok" if ok else "FAIL")
