@@ -52,7 +52,7 @@ CASES = {
         against="Stokes 2nd order",
         error=("rmsMisfit", "RMS misfit to Stokes 2nd order / H", 1),
         columns=[("heightErrorMean", "mean H error", "{:+.1%}"), ("decayPerWavelength", "decay per L", "{:.2%}"),
-                 ("decayCommonWindow", "decay per L, one window", "{:.2%}"),
+                 ("decayCommonWindow", "decay per L, one window", "{:.2%}"), ("reflection", "K_R", "{:.3f}"),
                  ("velocityError1", "u amp. z = 0.25", "{:+.1%}")]),
     "waveBasin3D": dict(
         title="3D wave basin, 2 m wide, periodic sides: uniformity across the width",

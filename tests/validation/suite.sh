@@ -132,6 +132,15 @@ wavesDissipation() {  # DX END: where the height goes (docs/waves.md): one chang
   return 0
 }
 
+wavesNoAbsorption() {  # DX END: the paddle's active absorption off, for K_R's contrast (issue 6); the
+  # reflection window is 10 s to END, as wavesLadder's run to END with it on (a wave re-reflected
+  # by the paddle reaches x = 4 m after about 20 s)
+  run regularWaves2D-dissipation "dx$1-noAbsorption-${2}s" regularWaves2D "setKey system/setupDict dx $1" \
+    "setKey system/controlDict endTime $2" "sed -i 's/window          (10 20);/window          (10 $2);/' system/controlDict" \
+    "sed -i 's/activeAbsorption yes;/activeAbsorption no; /' constant/waveProperties" || return 0
+  check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
+}
+
 cylinderCases() {  # DX CASE...: the paper's §6, A (H = 6 cm; force and moment within 10 %) and B (10 cm)
   local dx=$1 c H tol
   shift
@@ -207,6 +216,7 @@ suite() {
       wavesLadder 20 0.03 0.02 0.012
       wavesModels 0.02 20
       wavesDissipation 0.02 20
+      wavesNoAbsorption 0.02 60
       wavesLadder 60 0.02
       sphericLadder 2 0.0367 0.0275 0.0183
       sphericLadder 6 0.0275
