@@ -113,23 +113,19 @@ wavesModels() {  # DX END: the models' table of issue 6 (error and cost with eac
 }
 
 wavesDissipation() {  # DX END: where the height goes (docs/waves.md): one change each from the tutorial
-  local dx=$1 end=$2 f=constant/sphProperties
-  run regularWaves2D-dissipation "dx$dx-delta0.05" regularWaves2D "setKey system/setupDict dx $dx" \
-    "setKey system/controlDict endTime $end" "sed -i 's/^    delta  *0.1;/    delta       0.05;/' $f" &&
+  local dx=$1 end=$2 f=constant/sphProperties label op
+  for label in delta0.05 delta0.02 nu0 cfl0.1 hCoef1.5; do
+    case $label in
+      delta0.05) op="sed -i 's/^    delta  *0.1;/    delta       0.05;/' $f" ;;
+      delta0.02) op="sed -i 's/^    delta  *0.1;/    delta       0.02;/' $f" ;;
+      nu0) op="setKey constant/physicalProperties nu 0" ;;
+      cfl0.1) op="sed -i 's/^    cflNumber  *0.2;/    cflNumber   0.1;/' $f" ;;
+      hCoef1.5) op="setKey $f hCoef 1.5" ;;  # the kernel before session 6
+    esac
+    run regularWaves2D-dissipation "dx$dx-$label" regularWaves2D "setKey system/setupDict dx $dx" \
+      "setKey system/controlDict endTime $end" "$op" || continue
     check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
-  run regularWaves2D-dissipation "dx$dx-delta0.02" regularWaves2D "setKey system/setupDict dx $dx" \
-    "setKey system/controlDict endTime $end" "sed -i 's/^    delta  *0.1;/    delta       0.02;/' $f" &&
-    check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
-  run regularWaves2D-dissipation "dx$dx-nu0" regularWaves2D "setKey system/setupDict dx $dx" \
-    "setKey system/controlDict endTime $end" "setKey constant/physicalProperties nu 0" &&
-    check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
-  run regularWaves2D-dissipation "dx$dx-cfl0.1" regularWaves2D "setKey system/setupDict dx $dx" \
-    "setKey system/controlDict endTime $end" "sed -i 's/^    cflNumber  *0.2;/    cflNumber   0.1;/' $f" &&
-    check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
-  run regularWaves2D-dissipation "dx$dx-hCoef2" regularWaves2D "setKey system/setupDict dx $dx" \
-    "setKey system/controlDict endTime $end" "setKey $f hCoef 2" &&
-    check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
-  return 0
+  done
 }
 
 wavesNoAbsorption() {  # DX END: the paddle's active absorption off, for K_R's contrast (issue 6); the

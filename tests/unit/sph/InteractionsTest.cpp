@@ -22,6 +22,7 @@
 #include "core/Error.hpp"
 #include "sph/BuiltSchemes.hpp"
 #include "sph/Scheme.hpp"
+#include "sph/densityDiffusion/Antuono.hpp"
 
 using namespace sph;
 using sph::test::ScopedThreads;
@@ -310,7 +311,8 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
       }
     }
     bool fb = false;
-    gradRho[i] = mul(cspmInverse(L, s.dimension, 0.01, 25, fb), sum);
+    gradRho[i] = mul(
+        cspmInverse(L, s.dimension, Antuono<double>::minDeterminant, Antuono<double>::maxCondition, fb), sum);
   }
   // Fluid particles: Eq. 11, Eq. 12 with the chosen viscosity, density diffusion.
   for (std::size_t i = 0; i < n; ++i) {
