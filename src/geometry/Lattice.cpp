@@ -1,5 +1,6 @@
 #include "geometry/Lattice.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_set>
 
@@ -41,6 +42,29 @@ std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, in
       for (long i = 0; i < nx; ++i)
         pts.emplace_back(min.x() + dx / 2 + i * dx, dimension == 3 ? min.y() + dx / 2 + j * dx : 0.0,
                          min.z() + dx / 2 + k * dx);
+  return pts;
+}
+
+std::vector<Vec3> fitBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension, int layers) {
+  std::array<long, 3> n{1, 1, 1};
+  std::array<double, 3> step{0, 0, 0};
+  for (int a = 0; a < 3; ++a) {
+    if (dimension == 2 && a == 1) continue;
+    n[std::size_t(a)] = std::max(1L, std::lround((max[a] - min[a]) / dx));
+    step[std::size_t(a)] = (max[a] - min[a]) / double(n[std::size_t(a)]);
+  }
+  const auto fromFace = [&](int a, long i) {
+    return dimension == 2 && a == 1 ? layers : std::min(i, n[std::size_t(a)] - 1 - i);
+  };
+  std::vector<Vec3> pts;
+  for (long k = 0; k < n[2]; ++k)
+    for (long j = 0; j < n[1]; ++j)
+      for (long i = 0; i < n[0]; ++i) {
+        if (std::min({fromFace(0, i), fromFace(1, j), fromFace(2, k)}) >= layers) continue;
+        pts.emplace_back(min.x() + (double(i) + 0.5) * step[0],
+                         dimension == 3 ? min.y() + (double(j) + 0.5) * step[1] : 0.0,
+                         min.z() + (double(k) + 0.5) * step[2]);
+      }
   return pts;
 }
 

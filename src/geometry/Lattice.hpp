@@ -11,6 +11,13 @@ namespace sph {
 // Points min + dx/2 + i·dx inside [min, max] (2D: the x–z plane, y = 0).
 std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension);
 
+// A solid box's own lattice: per axis n = max(1, round(side / dx)) points at the spacing
+// side / n, half a spacing inside both faces, so whatever the box's size the fluid lattice
+// laid against either face (dx/2 off it) is about dx from the body's outer points, never 1.5 dx
+// (a 0.03 m plate at dx 0.02 made one column 1.5 dx off the fluid: still water climbed it by
+// dx within 0.6 s). Only points within `layers` of a face are kept.
+std::vector<Vec3> fitBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension, int layers);
+
 struct WallLayout {
   int layers = 2;             // number of boundary layers
   double layerSpacing = 1.0;  // normal distance between layers, in units of dx

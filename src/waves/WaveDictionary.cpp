@@ -1,5 +1,7 @@
 #include "waves/WaveDictionary.hpp"
 
+#include <limits>
+
 namespace sph::waves {
 
 StokesParameters readStokesParameters(const Dictionary& dict, double g, double rho) {
@@ -29,7 +31,11 @@ Ramp readRamp(const Dictionary& dict, double period) {
   const std::string type = dict.getChoiceOr("ramp", Ramp::names(), "halfCosine");
   const double time = dict.getScalarOr("rampTime", defaultRampPeriods * period);
   if (!(time >= 0)) dict.error("rampTime", "expected a ramp time >= 0 [s]");
-  return Ramp(Ramp::typeFromName(type), time);
+  const double stop = dict.getScalarOr("stopTime", std::numeric_limits<double>::infinity());
+  if (!(stop >= 2 * time))
+    dict.error("stopTime",
+               "expected the end of a wave train >= twice rampTime, " + std::to_string(2 * time) + " [s]");
+  return Ramp(Ramp::typeFromName(type), time, stop);
 }
 
 }  // namespace sph::waves

@@ -9,6 +9,7 @@
 //   phase  0;           // [rad], theta = k x - omega t + phase (default 0)
 //   ramp   halfCosine;  // none | halfCosine | tanh (default halfCosine)
 //   rampTime 2.4;       // [s] (default 2 periods)
+//   stopTime 6;         // [s] a wave train: wound down over [stopTime - rampTime, stopTime] (default: none)
 //
 // g and rho come from the caller (constant/physicalProperties). Errors name file, line, key.
 #include "core/Dictionary.hpp"

@@ -7,6 +7,7 @@
 // (type 2) over the step; the integrator then moves them with it. A wave maker's state (the
 // plates' displacements) is written into each time folder (uniform/waveMakers) so that a
 // restart continues it. Calls are collective in an MPI run (surface gauges at the plates).
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ struct WaveMakerContext {
   int dimension = 3;
   const Communicator* comm = nullptr;  // nullptr: serial
   Vec3 period{0, 0, 0};                // periodic directions (0: not periodic)
+  // Where a wave maker logs its motion: postProcessing/NAME/<startTime>/ under this case root
+  // (empty: no log, as in unit tests).
+  std::filesystem::path caseRoot;
+  std::string startTimeName = "0";
 };
 
 inline constexpr const char* waveMakerStateFile = "uniform/waveMakers";

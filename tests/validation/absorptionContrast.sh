@@ -1,50 +1,64 @@
 #!/bin/bash
-# The paddle's active absorption on and off (issue 6's contrast) where it matters: the
-# regularWaves2D flume cut to 6 m and ended by the tank's vertical wall (no sponge), dx 0.02,
-# 30 s; the reflection function object at x = 3-3.6 m over 20-30 s, after the wave reflected by
-# the wall has come back to the paddle. With absorption the paddle should take the returning
-# wave out: the incident height there stays near H. Both runs at once, one thread each.
-#   tests/validation/absorptionContrast.sh [DIR]     (default validation/absorptionContrast)
+# The paddle's active absorption on and off (issue 6's contrast) where nothing else absorbs: a
+# 6 s first-order wave train (H = 0.06 m, T = 1.2 s) into the regularWaves2D flume cut to 6 m
+# and ended by the tank's wall, dx 0.02 m, 25 s (tests/regression/checks/waveTrainCase.py).
+# The wall sends the train back; an absorbing paddle takes it out, a still one sends it back
+# again. Prints, per run, the RMS elevation left over x = 0.5-5.5 m in 20-25 s against the
+# incident train's (checks/waveTrain.py), and plots the elevations and the paddle's motion
+# (waveTrain.png, paddle.png). Both runs at once, one thread each.
+#   tests/validation/absorptionContrast.sh [DIR] [DX]   (default validation/absorptionContrast, 0.02)
 set -u
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${1:-$root/validation/absorptionContrast}
+dx=${2:-0.02}
 . "$root/etc/bashrc"
-PY=${PY:-python3}
+PY=${PY:-/usr/bin/python3}
+checks=$root/tests/regression/checks
 one() {
   local dir=$out/$1
   rm -rf "$dir"
   mkdir -p "$out"
   cp -r "$root/tutorials/regularWaves2D" "$dir"
   cd "$dir" || exit 1
-  sed -i "s|^dx .*|dx 0.02;|" system/setupDict
-  sed -i "s|^endTime .*|endTime 30;|" system/controlDict
-  $PY - "$2" <<'P'
-import re, sys
-s = open("system/setupDict").read()
-s = s.replace("max     (12 0 0.8);", "max     (6 0 0.8);").replace("max     (12 0 0.5);", "max     (6 0 0.5);")
-s = s.replace("max (12.1 0  1.5);", "max (6.1 0  1.5);")
-open("system/setupDict", "w").write(s)
-s = open("constant/waveProperties").read()
-s = s[:s.index("absorbingZones")] + "absorbingZones {}\n"
-open("constant/waveProperties", "w").write(s.replace("activeAbsorption yes;", "activeAbsorption %s;" % sys.argv[1]))
-s = open("system/controlDict").read()
-s = s.replace("gauges          ((4 0) (4.25 0) (4.6 0));", "gauges          ((3 0) (3.25 0) (3.6 0));")
-s = s.replace("window          (10 20);", "window          (20 30);")
-s = re.sub(r"gauges          \(\(1 0\)[^\n]*", "gauges          ((1 0) (2 0) (3 0) (4 0) (5 0));", s, count=1)
-s = re.sub(r"probes\s*\{[^}]*\}", "", s, count=1)
-open("system/controlDict", "w").write(s)
-P
+  $PY "$checks/waveTrainCase.py" --absorption "$2" --dx "$dx" || exit 1
   setupCase > log.setupCase 2>&1 && OMP_NUM_THREADS=1 wcsphSolver > log.wcsphSolver 2>&1 || echo "$1: failed"
 }
 one absorptionOn yes &
 one absorptionOff no &
 wait
 for c in absorptionOn absorptionOff; do
-  $PY - "$c" "$out/$c/postProcessing/reflection/0/reflection.dat" <<'P'
+  echo -n "$c: "
+  $PY "$checks/waveTrain.py" "$out/$c" --json "$out/$c/waveTrain.json" | grep "^incident"
+done
+$PY - "$out" <<'P'
 import sys
 import numpy as np
-r = np.loadtxt(sys.argv[2], comments="#", ndmin=2)[-1]
-print("%-14s window %.0f-%.0f s: Hi %.4f / %.4f m, Hr %.4f / %.4f m, K_R %.3f / %.3f (Goda-Suzuki / Mansard-Funke)"
-      % (sys.argv[1], r[1], r[2], r[3], r[6], r[4], r[7], r[5], r[8]))
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+out = sys.argv[1]
+fig, axs = plt.subplots(3, 1, figsize=(10, 7), sharex=True)
+for c in ("absorptionOn", "absorptionOff"):
+    f = "%s/%s/postProcessing/surfaceElevation/0/surfaceElevation.dat" % (out, c)
+    xs = [float(l.split("(")[1].split()[0]) for l in open(f) if l.startswith("# Gauge")]
+    d = np.loadtxt(f, comments="#")
+    eta = d[:, 1:] - d[d[:, 0] < 0.5, 1:].mean(axis=0)
+    for ax, g in zip(axs, (1, 3, 5)):
+        ax.plot(d[:, 0], eta[:, g], lw=0.8, label=c)
+        ax.set_ylabel("eta at x = %g m [m]" % xs[g])
+axs[0].legend()
+axs[0].set_title("6 s wave train, H = 0.06 m, T = 1.2 s, into a 6 m flume ended by a wall")
+axs[-1].set_xlabel("t [s]")
+fig.savefig(out + "/waveTrain.png", dpi=90)
+fig, axs = plt.subplots(2, 1, figsize=(10, 5), sharex=True)
+for c in ("absorptionOn", "absorptionOff"):
+    p = np.loadtxt("%s/%s/postProcessing/paddle/0/paddle.dat" % (out, c), comments="#")
+    axs[0].plot(p[:, 0], p[:, 1], lw=0.8, label=c)
+    axs[1].plot(p[:, 0], p[:, 2], lw=0.8)
+axs[0].set_ylabel("paddle X [m]")
+axs[1].set_ylabel("paddle U [m/s]")
+axs[1].set_xlabel("t [s]")
+axs[0].legend()
+fig.savefig(out + "/paddle.png", dpi=90)
+print("plots: %s/waveTrain.png, %s/paddle.png" % (out, out))
 P
-done

@@ -222,9 +222,17 @@ int runSolver(const ArgList& args, const Communicator& comm) {
   std::optional<Dictionary> waveDict;
   if (fs::exists(cd.constant("waveProperties"))) {
     waveDict = Dictionary::read(cd.constant("waveProperties"));
-    WaveMakerContext wctx{phys.g.norm(), s.rho0, s.h(), s.dx, s.dimension, comm.parallel() ? &comm : nullptr};
+    WaveMakerContext wctx;
+    wctx.g = phys.g.norm();
+    wctx.rho0 = s.rho0;
+    wctx.h = s.h();
+    wctx.dx = s.dx;
+    wctx.dimension = s.dimension;
+    wctx.comm = comm.parallel() ? &comm : nullptr;
     for (int d = 0; d < 3; ++d)
       if (periodic.on[std::size_t(d)]) wctx.period[d] = periodic.upper[d] - periodic.lower[d];
+    wctx.caseRoot = cd.root();
+    wctx.startTimeName = start.name;
     waveMakers = WaveMaker::readAll(*waveDict, wctx);
     WaveMaker::readStateFile(waveMakers, data.timePath(start.name).string());
     if (waveDict->found("absorbingZones")) {

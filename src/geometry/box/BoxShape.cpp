@@ -56,19 +56,8 @@ std::vector<Vec3> BoxShape::containerWallPoints() const {
 }
 
 std::vector<Vec3> BoxShape::solidBodyPoints() const {
-  // Lattice points inside the box within `layers` spacings of its surface.
-  const double dx = ctx_.dx;
-  const double thickness = ctx_.wallLayout.layers * dx;
-  std::vector<Vec3> pts;
-  for (const auto& p : fillBoxLattice(min_, max_, dx, ctx_.dimension)) {
-    double dmin = 1e300;
-    for (int a = 0; a < 3; ++a) {
-      if (ctx_.dimension == 2 && a == 1) continue;
-      dmin = std::min({dmin, p[a] - min_[a], max_[a] - p[a]});
-    }
-    if (dmin < thickness) pts.push_back(p);
-  }
-  return pts;
+  // The box's own lattice within `layers` spacings of its surface (Lattice.hpp: fitted to the box).
+  return fitBoxLattice(min_, max_, ctx_.dx, ctx_.dimension, ctx_.wallLayout.layers);
 }
 
 }  // namespace sph

@@ -35,8 +35,8 @@ PistonPaddle::PistonPaddle(const std::string& name, const Dictionary& d, const W
   driftTime_ = d.getScalarOr("driftTime", 4 * target.period);
   if (driftTime_ < 0) d.error("driftTime", "expected a time constant >= 0 [s] (0: no drift correction)");
   gaugeOffset_ = d.getScalarOr("gaugeOffset", 2 * ctx.h);
-  filterTime_ = d.getScalarOr("absorptionFilterTime", 3 * target.period);
-  if (!(filterTime_ > 0)) d.error("absorptionFilterTime", "expected a time constant > 0 [s]");
+  logInterval_ = d.getScalarOr("writeInterval", 0.01);
+  if (!(logInterval_ >= 0)) d.error("writeInterval", "expected a log interval >= 0 [s] (0: no paddle.dat)");
   omegaOverM1_ = 2 * M_PI / target.period / maker_.heightToStroke();
   if (target.order == 2 && !maker_.madsenValid())
     std::cerr << "Warning: wave maker '" << name << "': H L^2/d^3 = " << maker_.madsenParameter()
@@ -87,7 +87,7 @@ void PistonPaddle::findPlates(const ParticleStore& ps) {
     front_[p] = front[p] - (X_.size() == P ? X_[p] : 0.0);  // at rest (a restart has moved them)
   }
   if (X_.size() != P) X_.assign(P, 0.0);
-  if (errorMean_.size() != P) errorMean_.assign(P, 0.0);
+  if (errorMean_.size() != P) errorMean_.assign(P, waves::WindowMean(maker_.target().parameters().period));
   eta_.assign(P, 0.0);
   located_ = true;
 }
@@ -97,7 +97,7 @@ void PistonPaddle::prescribe(ParticleStore& ps, double t, double dt) {
   const std::size_t P = X_.size();
   const double tm = t + 0.5 * dt;  // the step's midpoint: second-order displacement
   const double U0 = maker_.velocity(tm), X0 = maker_.displacement(tm);
-  std::vector<double> U(P, U0);
+  std::vector<double> U(P, U0), eta0s(P, 0.0), errors(P, 0.0);
   if (absorb_) {
     // eta_i in front of each plate, from every process's fluid (surfaceElevation's method).
     SurfaceSettings s;
@@ -119,12 +119,11 @@ void PistonPaddle::prescribe(ParticleStore& ps, double t, double dt) {
       // High-pass: the absorption answers waves, not a steady offset of the measured level
       // (set-up, the surface finder's bias), which would make the paddle walk away.
       const double e = eta_[p] - eta0;
-      if (!filterStarted_) errorMean_[p] = e;  // the still water's reading: the finder's bias
-      errorMean_[p] += (e - errorMean_[p]) * std::min(1.0, dt / filterTime_);
-      U[p] -= omegaOverM1_ * (e - errorMean_[p]);
+      errors[p] = e - errorMean_[p].add(tm, e);
+      U[p] -= ramp_.startValue(tm) * omegaOverM1_ * errors[p];
+      eta0s[p] = eta0;
     }
   }
-  filterStarted_ = true;
   if (driftTime_ > 0)
     for (std::size_t p = 0; p < P; ++p) U[p] -= (X_[p] - X0) / driftTime_;
   for (std::size_t i = 0; i < ps.owned(); ++i) {
@@ -135,23 +134,55 @@ void PistonPaddle::prescribe(ParticleStore& ps, double t, double dt) {
     ps.vy[i] = 0;
     ps.vz[i] = 0;
   }
+  log(t, U, eta0s, errors);
   for (std::size_t p = 0; p < P; ++p) X_[p] += U[p] * dt;
+}
+
+void PistonPaddle::log(double t, const std::vector<double>& U, const std::vector<double>& eta0,
+                       const std::vector<double>& error) {
+  if (logInterval_ <= 0 || ctx_.caseRoot.empty() || (ctx_.comm && !ctx_.comm->master())) return;
+  if (t + 1e-12 < nextLog_) return;
+  nextLog_ = (std::floor(t / logInterval_ + 1e-9) + 1) * logInterval_;
+  if (!log_) {
+    const auto dir = ctx_.caseRoot / "postProcessing" / name() / ctx_.startTimeName;
+    std::filesystem::create_directories(dir);
+    log_ = std::make_unique<std::ofstream>(dir / "paddle.dat");
+    *log_ << "# Paddle motion of wave maker " << name() << " (PistonPaddle.hpp), per plate k:\n"
+          << "# X_k displacement from rest [m], U_k velocity [m/s], eta_k measured and target_k target\n"
+          << "# elevation " << gaugeOffset_ << " m in front of the plate [m], error_k the high-passed\n"
+          << "# eta_k - target_k the absorption answers [m] (eta, target, error 0 without absorption)\n"
+          << "# Time";
+    for (std::size_t p = 0; p < X_.size(); ++p)
+      for (const char* c : {"X_", "U_", "eta_", "target_", "error_"}) *log_ << ' ' << c << p;
+    *log_ << '\n' << std::setprecision(8);
+  }
+  *log_ << t;
+  for (std::size_t p = 0; p < X_.size(); ++p)
+    *log_ << ' ' << X_[p] << ' ' << U[p] << ' ' << (absorb_ ? eta_[p] : 0.0) << ' ' << eta0[p] << ' '
+          << error[p];
+  *log_ << std::endl;  // flushed: a crashed run keeps its log
 }
 
 std::string PistonPaddle::stateText() const {
   std::ostringstream os;
   os << std::setprecision(17) << "    displacement (";
   for (std::size_t p = 0; p < X_.size(); ++p) os << (p ? " " : "") << X_[p];
-  os << ");\n    absorptionErrorMean (";
-  for (std::size_t p = 0; p < errorMean_.size(); ++p) os << (p ? " " : "") << errorMean_[p];
   os << ");\n";
+  for (std::size_t p = 0; p < errorMean_.size(); ++p) {
+    os << "    absorptionHistory" << p << " (";
+    const std::vector<double> h = errorMean_[p].state();
+    for (std::size_t k = 0; k < h.size(); ++k) os << (k ? " " : "") << h[k];
+    os << ");\n";
+  }
   return os.str();
 }
 
 void PistonPaddle::readState(const Dictionary& d) {
   X_ = d.getScalarList("displacement");
-  errorMean_ = d.getScalarList("absorptionErrorMean");
-  filterStarted_ = true;
+  errorMean_.assign(X_.size(), waves::WindowMean(maker_.target().parameters().period));
+  for (std::size_t p = 0; p < X_.size(); ++p)  // absent (an older state): the mean starts afresh
+    if (d.found("absorptionHistory" + std::to_string(p)))
+      errorMean_[p].setState(d.getScalarList("absorptionHistory" + std::to_string(p)));
   located_ = false;  // the plates' rest positions from the particles and these displacements
 }
 

@@ -11,20 +11,27 @@
 //     plate (the surfaceElevation method), eta_0 is the ramped target elevation there (the
 //     paper takes both at the plate; the gauge must stand off the boundary particles, so the
 //     target is taken at the gauge too, which keeps them in phase);
-//     The error eta_i - eta_0 is high-passed (its running mean over `absorptionFilterTime`,
-//     default 3 periods, taken off) so that a steady offset of the measured level does not
-//     make the paddle walk away;
+//     The error eta_i - eta_0 is high-passed (its mean over the last wave period taken off,
+//     WindowMean.hpp) so that a steady offset of the measured level does not make the paddle
+//     walk away: still water climbs the plate by up to dx/2 within the first 0.3 s (the walls'
+//     repulsion; docs/waves.md), which a slow filter lets drive the paddle back by several cm.
+//     The absorption is ramped in with the wave maker (its ramp-up, not a wave train's stop).
 //   - the third term keeps the paddle's mean position from drifting over long runs (absorbing
 //     a wave set-up or round-off): a weak pull to the target trajectory with time constant
 //     tau = `driftTime` (default 4 periods; 0: off): at the wave frequency it changes the
 //     motion by 1/(omega tau) = 4 %.
 // Keys (besides the target wave's, WaveDictionary.hpp):
 //   patch paddle; activeAbsorption yes; stillWaterLevel 0.5 (default: depth, bed at z = 0);
-//   driftTime 24; gaugeOffset 0.045 (default 2h).
+//   driftTime 24; gaugeOffset 0.045 (default 2h);
+//   writeInterval 0.01: the motion log postProcessing/NAME/<startTime>/paddle.dat, per plate the
+//   displacement X, velocity U, measured eta_i, target eta_0 and high-passed error (0: no log).
+#include <fstream>
+#include <memory>
 #include <vector>
 
 #include "waves/PistonTransfer.hpp"
 #include "waves/WaveMaker.hpp"
+#include "waves/piston/WindowMean.hpp"
 
 namespace sph {
 
@@ -41,6 +48,8 @@ class PistonPaddle final : public WaveMaker {
 
  private:
   void findPlates(const ParticleStore& ps);
+  void log(double t, const std::vector<double>& U, const std::vector<double>& eta0,
+           const std::vector<double>& error);
 
   WaveMakerContext ctx_;
   waves::PistonWaveMaker maker_;
@@ -50,12 +59,12 @@ class PistonPaddle final : public WaveMaker {
   bool absorb_ = true;
   double stillWaterLevel_ = 0, driftTime_ = 0, gaugeOffset_ = 0, omegaOverM1_ = 0;
   bool located_ = false;
-  std::vector<int> plateOfGroup_;   // per group index: plate number or -1
-  std::vector<double> front_, yc_;  // per plate: front face x at rest, centre y
-  std::vector<double> X_, eta_;     // per plate: displacement from rest, last measured eta
-  std::vector<double> errorMean_;   // per plate: slow mean of eta_i - eta_0 (high-pass)
-  double filterTime_ = 0;
-  bool filterStarted_ = false;  // the filter starts from the first reading (a restart: its state)
+  std::vector<int> plateOfGroup_;             // per group index: plate number or -1
+  std::vector<double> front_, yc_;            // per plate: front face x at rest, centre y
+  std::vector<double> X_, eta_;               // per plate: displacement from rest, last measured eta
+  std::vector<waves::WindowMean> errorMean_;  // per plate: mean of eta_i - eta_0 over a period
+  double logInterval_ = 0, nextLog_ = -1e300;
+  std::unique_ptr<std::ofstream> log_;
 };
 
 }  // namespace sph

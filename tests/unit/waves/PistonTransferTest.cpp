@@ -90,6 +90,28 @@ TEST(PistonTransfer, RampStartsAtRestAndEnds) {
   EXPECT_EQ(Ramp::typeFromName("tanh"), Ramp::Type::tanh);
 }
 
+// A wave train: the ramp mirrored at the stop time; the paddle at rest at its start position after.
+TEST(PistonTransfer, WaveTrainStopsAtRest) {
+  const Ramp r(Ramp::Type::halfCosine, 1.2, 6.0);
+  EXPECT_EQ(r.value(3.0), 1.0);
+  EXPECT_NEAR(r.value(6.0 - 0.6), 0.5, 1e-15);
+  EXPECT_NEAR(r.value(6.0 - 0.3), r.value(0.3), 1e-15);
+  EXPECT_EQ(r.value(6.0), 0.0);
+  EXPECT_EQ(r.value(9.0), 0.0);
+  EXPECT_EQ(r.rate(9.0), 0.0);
+  EXPECT_THROW(Ramp(Ramp::Type::halfCosine, 1.2, 2.0), sph::FatalError);  // shorter than both ramps
+  for (const auto type : {Ramp::Type::halfCosine, Ramp::Type::tanh}) {
+    const PistonWaveMaker p(target(0.04, 1.2, 0.5, 1, 0.3), Ramp(type, 1.2, 6.0));
+    const double e = 1e-6;
+    for (double t : {0.5, 3.0, 5.1, 5.7, 5.99}) {
+      const double fd = (p.displacement(t + e) - p.displacement(t - e)) / (2 * e);
+      EXPECT_NEAR(p.velocity(t), fd, 1e-7) << "ramp " << int(type) << " t " << t;
+    }
+    EXPECT_NEAR(p.displacement(6.0), 0.0, 1e-15);
+    EXPECT_EQ(p.velocity(7.0), 0.0);
+  }
+}
+
 // Over a period after the ramp the paddle's mean position is zero (no drift from the 2-omega term).
 TEST(PistonTransfer, NoMeanDrift) {
   const PistonWaveMaker p(target(0.12, 1.2, 0.5, 2, 0.2), Ramp(Ramp::Type::halfCosine, 2.4));
