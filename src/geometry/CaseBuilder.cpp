@@ -127,6 +127,21 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
     }
     if (pts.empty())
       d.error("role", "the entry '" + names[e] + "' makes no particles at dx = " + std::to_string(dx));
+    if (s.solid && d.getWord("type") == "box") {
+      // A solid box thinner than its boundary layers leaves the fluid beside it short of support
+      // (a one-column paddle: docs/geometry.md).
+      const auto [lo, hi] = shape.bounds();
+      const long layers = d.getLabelOr("layers", ctx.wallLayout.layers);
+      for (int a = 0; a < 3; ++a) {
+        if (ctx.dimension == 2 && a == 1) continue;
+        const long n = std::max(1L, std::lround((hi[a] - lo[a]) / dx));
+        if (n < layers)
+          r.warnings.push_back(
+              "geometry entry '" + names[e] + "' (" + s.role + "): the box is " + std::to_string(n) +
+              " particle(s) thick along " + "xyz"[a] + ", fewer than its " + std::to_string(layers) +
+              " boundary layers: the fluid beside it lacks the kernel's support (docs/geometry.md)");
+      }
+    }
     if (s.solid)  // what earlier entries put inside a solid body is removed
       set.removeInside([&](const PointSet::Item& it) { return shape.inside(it.p); });
     std::vector<int> plate(pts.size(), 0);

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     const PhysicalProperties phys = PhysicalProperties::read(physDict);
     CaseBuildResult r = buildCase(setup, sphProps, phys, cd.root());
     setup.warnUnused(std::cerr);
+    for (const auto& w : r.warnings) std::cerr << "Warning: " << w << '\n';
 
     const ParticleStore& ps = r.particles;
     std::cout << "setupCase: " << ps.dimension << "D, dx = " << ps.dx << " m, h = " << r.h << " m\n";

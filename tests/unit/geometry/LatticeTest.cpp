@@ -199,6 +199,47 @@ geometry
   }
 }
 
+// A solid box's own lattice is fitted to it: half a spacing inside every face, whatever its size,
+// and the plain lattice where the sides are whole numbers of dx.
+TEST(Lattice, SolidBoxLatticeIsFittedToTheBox) {
+  const double dx = 0.02;
+  const auto thin = fitBoxLattice({0.17, 0, 0}, {0.2, 0, 0.8}, dx, 2, 3);  // 1.5 dx thick
+  std::set<long> xs;
+  for (const auto& p : thin) xs.insert(std::lround(p.x() * 1e4));
+  EXPECT_EQ(xs, (std::set<long>{1775, 1925}));  // 2 columns at 0.015, 0.0075 inside each face
+  EXPECT_EQ(thin.size(), 2u * 40u);
+  auto whole = fitBoxLattice({0.08, 0, 0}, {0.2, 0, 0.8}, dx, 2, 100);  // every point kept
+  auto plain = fillBoxLattice({0.08, 0, 0}, {0.2, 0, 0.8}, dx, 2);
+  ASSERT_EQ(whole.size(), plain.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_NEAR((whole[i] - plain[i]).norm(), 0.0, 1e-12);
+  // Only `layers` from each face are kept: 0.12 m = 6 columns, 2 layers -> 4 at mid-height.
+  xs.clear();
+  for (const auto& p : fitBoxLattice({0.08, 0, 0}, {0.2, 0, 0.8}, dx, 2, 2))
+    if (p.z() > 0.1 && p.z() < 0.7) xs.insert(std::lround(p.x() * 1e4));
+  EXPECT_EQ(xs, (std::set<long>{900, 1100, 1700, 1900}));
+}
+
+// The one-column paddle of the tutorials before session 7 is flagged; a thick one is not.
+TEST(CaseBuilder, ThinSolidBoxWarns) {
+  const std::string setup = R"(
+dimension 2; dx 0.02; wallLayout { layers 3; }
+geometry
+{
+    flume  { type box; role wall;   min (0 0 0); max (2 0 0.8); open (zMax); }
+    paddle { type box; role paddle; min (0.17 0 0); max (0.2 0 0.8); }
+    water  { type box; role fluid;  min (0.2 0 0); max (2 0 0.5); }
+}
+)";
+  CaseBuildResult r = build(setup);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("'paddle' (paddle): the box is 2 particle(s) thick along x"),
+            std::string::npos)
+      << r.warnings[0];
+  std::string thick = setup;
+  thick.replace(thick.find("(0.17 0 0)"), 10, "(0.08 0 0)");
+  EXPECT_TRUE(build(thick).warnings.empty());
+}
+
 TEST(CaseBuilder, ErrorsNameTheKey) {
   try {
     build("dimension 4; dx 0.1; geometry { a { type box; role fluid; min (0 0 0); max (1 0 1); } }");
