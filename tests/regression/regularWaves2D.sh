@@ -5,8 +5,10 @@
 # docs/waves.md, from bin/validate regularWaves2D): mean height within 25 % of H and mean
 # level within 7 % of H at x = 2-6 m, RMS misfit to Stokes 2nd order <= 15 % of H, reflection
 # K_R <= 0.1 at x = 4-4.6 m, first-harmonic pressure and velocity amplitudes at x = 6 m within 35 %.
-# Measured with the 0.12 m paddle (session 7): heights -4.3 ... -10.7 % at x = 2-6 m, mean level
-# -3.5 ... +0.6 %, RMS 8.5 %, K_R 0.010 / 0.014, probes -12.8 ... -17.7 %. With the 0.03 m paddle,
+# Measured with h = 2.5 dx, 5 wall layers, the 0.18 m paddle and sponge alpha 6.5 (session 7):
+# heights -3.0 ... -8.4 % at x = 2-6 m, mean level -3.9 ... +0.2 %, RMS 8.0 %, K_R 0.013 / 0.015,
+# probes -11.3 ... -18.7 %. With h = 2 dx and the 0.12 m paddle: heights -4.3 ... -10.7 %, mean
+# level -3.5 ... +0.6 %, RMS 8.5 %, K_R 0.010 / 0.014, probes -12.8 ... -17.7 %. With the 0.03 m paddle,
 # h = 2 dx and 3 wall layers (session 6): heights -3.9 ... -13.9 % at
 # x = 2-6 m, mean level -1.9 ... -6.0 %, RMS 7.0 %, K_R 0.012 / 0.015, probes -13.9 ... -21.7 %; with h = 1.5 dx
 # (before): heights -8.0 ... -22.2 %, mean level -0.2 ... -3.6 %, RMS 10.3 %, probes -20.1 ... -28.8 %.
