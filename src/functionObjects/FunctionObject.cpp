@@ -7,24 +7,28 @@ namespace sph {
 FunctionObject::FunctionObject(const std::string& name, const Dictionary& dict,
                                const FunctionObjectContext& ctx)
     : name_(name), ctx_(ctx) {
-  interval_ = dict.getScalarOr("writeInterval", 0.0);
-  if (interval_ < 0) dict.error("writeInterval", "expected a sampling interval >= 0 [s] (0: every step)");
+  const double interval = dict.getScalarOr("writeInterval", 0.0);
+  if (interval < 0) dict.error("writeInterval", "expected a sampling interval >= 0 [s] (0: every step)");
+  schedule_ = SampleSchedule(interval);
 }
 
-bool FunctionObject::due(double time) const {
-  return time + 1e-12 * std::max(1.0, std::abs(time)) >= nextTime_;
-}
+bool FunctionObject::due(double time) const { return schedule_.due(time); }
 
 void FunctionObject::step(const ParticleStore& ps, double time) {
   if (!due(time)) return;
   sample(ps, time);
-  if (interval_ > 0) nextTime_ = (std::floor(time / interval_ + 1e-9) + 1) * interval_;
+  schedule_.advance(time);
+}
+
+std::filesystem::path postProcessingDir(const std::filesystem::path& caseRoot, const std::string& name,
+                                        const std::string& startTimeName) {
+  const auto dir = caseRoot / "postProcessing" / name / startTimeName;
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 std::filesystem::path FunctionObject::outputDir() const {
-  const auto dir = ctx_.caseRoot / "postProcessing" / name_ / ctx_.startTimeName;
-  std::filesystem::create_directories(dir);
-  return dir;
+  return postProcessingDir(ctx_.caseRoot, name_, ctx_.startTimeName);
 }
 
 std::vector<std::unique_ptr<FunctionObject>> FunctionObject::readAll(const Dictionary& controlDict,

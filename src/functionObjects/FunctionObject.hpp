@@ -6,6 +6,7 @@
 //
 // Output goes to postProcessing/NAME/<startTime>/FILE.dat (outputDir()), so a restarted run
 // opens a new folder instead of overwriting.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -38,6 +39,25 @@ inline double periodicOffset(double a, double b, double L) {
   const double d = a - b;
   return L > 0 ? d - L * std::round(d / L) : d;
 }
+
+// postProcessing/NAME/<startTime>/ under a case root, created on first use: where function
+// objects and wave makers write their records (a restart opens a new folder).
+std::filesystem::path postProcessingDir(const std::filesystem::path& caseRoot, const std::string& name,
+                                        const std::string& startTimeName);
+
+// Sampling every `interval` seconds of simulated time (0: every call): due() at or after the next
+// multiple of the interval, advance() after sampling.
+class SampleSchedule {
+ public:
+  explicit SampleSchedule(double interval = 0) : interval_(interval) {}
+  bool due(double time) const { return time + 1e-12 * std::max(1.0, std::abs(time)) >= next_; }
+  void advance(double time) {
+    if (interval_ > 0) next_ = (std::floor(time / interval_ + 1e-9) + 1) * interval_;
+  }
+
+ private:
+  double interval_ = 0, next_ = -1e300;
+};
 
 class FunctionObject {
  public:
@@ -78,7 +98,7 @@ class FunctionObject {
  private:
   std::string name_;
   FunctionObjectContext ctx_;
-  double interval_ = 0, nextTime_ = -1e300;
+  SampleSchedule schedule_;
 };
 
 }  // namespace sph

@@ -132,9 +132,10 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
       // (a one-column paddle: docs/geometry.md).
       const auto [lo, hi] = shape.bounds();
       const long layers = d.getLabelOr("layers", ctx.wallLayout.layers);
+      const std::array<long, 3> counts = fitBoxCounts(lo, hi, dx, ctx.dimension);
       for (int a = 0; a < 3; ++a) {
         if (ctx.dimension == 2 && a == 1) continue;
-        const long n = std::max(1L, std::lround((hi[a] - lo[a]) / dx));
+        const long n = counts[std::size_t(a)];
         if (n < layers)
           r.warnings.push_back(
               "geometry entry '" + names[e] + "' (" + s.role + "): the box is " + std::to_string(n) +

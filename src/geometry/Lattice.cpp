@@ -45,14 +45,17 @@ std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, in
   return pts;
 }
 
-std::vector<Vec3> fitBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension, int layers) {
+std::array<long, 3> fitBoxCounts(const Vec3& min, const Vec3& max, double dx, int dimension) {
   std::array<long, 3> n{1, 1, 1};
+  for (int a = 0; a < 3; ++a)
+    if (dimension == 3 || a != 1) n[std::size_t(a)] = std::max(1L, std::lround((max[a] - min[a]) / dx));
+  return n;
+}
+
+std::vector<Vec3> fitBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension, int layers) {
+  const std::array<long, 3> n = fitBoxCounts(min, max, dx, dimension);
   std::array<double, 3> step{0, 0, 0};
-  for (int a = 0; a < 3; ++a) {
-    if (dimension == 2 && a == 1) continue;
-    n[std::size_t(a)] = std::max(1L, std::lround((max[a] - min[a]) / dx));
-    step[std::size_t(a)] = (max[a] - min[a]) / double(n[std::size_t(a)]);
-  }
+  for (int a = 0; a < 3; ++a) step[std::size_t(a)] = (max[a] - min[a]) / double(n[std::size_t(a)]);
   const auto fromFace = [&](int a, long i) {
     return dimension == 2 && a == 1 ? layers : std::min(i, n[std::size_t(a)] - 1 - i);
   };

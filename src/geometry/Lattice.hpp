@@ -17,6 +17,8 @@ std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, in
 // (a 0.03 m plate at dx 0.02 made one column 1.5 dx off the fluid: still water climbed it by
 // dx within 0.6 s). Only points within `layers` of a face are kept.
 std::vector<Vec3> fitBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension, int layers);
+// fitBoxLattice's points per axis (2D: 1 along y).
+std::array<long, 3> fitBoxCounts(const Vec3& min, const Vec3& max, double dx, int dimension);
 
 struct WallLayout {
   int layers = 2;             // number of boundary layers

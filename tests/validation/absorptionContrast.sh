@@ -30,21 +30,21 @@ for c in absorptionOn absorptionOff; do
   echo -n "$c: "
   $PY "$checks/waveTrain.py" "$out/$c" --json "$out/$c/waveTrain.json" | grep "^incident"
 done
-$PY - "$out" <<'P'
+$PY - "$out" "$checks" <<'P'
 import sys
+sys.path.insert(0, sys.argv[2])
 import numpy as np
+from records import latest, surface_elevation
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 out = sys.argv[1]
 fig, axs = plt.subplots(3, 1, figsize=(10, 7), sharex=True)
 for c in ("absorptionOn", "absorptionOff"):
-    f = "%s/%s/postProcessing/surfaceElevation/0/surfaceElevation.dat" % (out, c)
-    xs = [float(l.split("(")[1].split()[0]) for l in open(f) if l.startswith("# Gauge")]
-    d = np.loadtxt(f, comments="#")
-    eta = d[:, 1:] - d[d[:, 0] < 0.5, 1:].mean(axis=0)
+    xs, t, eta = surface_elevation(latest("%s/%s" % (out, c), "surfaceElevation", "surfaceElevation.dat"))
+    eta = eta - eta[t < 0.5].mean(axis=0)
     for ax, g in zip(axs, (1, 3, 5)):
-        ax.plot(d[:, 0], eta[:, g], lw=0.8, label=c)
+        ax.plot(t, eta[:, g], lw=0.8, label=c)
         ax.set_ylabel("eta at x = %g m [m]" % xs[g])
 axs[0].legend()
 axs[0].set_title("6 s wave train, H = 0.06 m, T = 1.2 s, into a 6 m flume ended by a wall")
@@ -52,7 +52,7 @@ axs[-1].set_xlabel("t [s]")
 fig.savefig(out + "/waveTrain.png", dpi=90)
 fig, axs = plt.subplots(2, 1, figsize=(10, 5), sharex=True)
 for c in ("absorptionOn", "absorptionOff"):
-    p = np.loadtxt("%s/%s/postProcessing/paddle/0/paddle.dat" % (out, c), comments="#")
+    p = np.loadtxt(latest("%s/%s" % (out, c), "paddle", "paddle.dat"), comments="#")
     axs[0].plot(p[:, 0], p[:, 1], lw=0.8, label=c)
     axs[1].plot(p[:, 0], p[:, 2], lw=0.8)
 axs[0].set_ylabel("paddle X [m]")

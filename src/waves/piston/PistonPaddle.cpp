@@ -35,8 +35,10 @@ PistonPaddle::PistonPaddle(const std::string& name, const Dictionary& d, const W
   driftTime_ = d.getScalarOr("driftTime", 4 * target.period);
   if (driftTime_ < 0) d.error("driftTime", "expected a time constant >= 0 [s] (0: no drift correction)");
   gaugeOffset_ = d.getScalarOr("gaugeOffset", 2 * ctx.h);
-  logInterval_ = d.getScalarOr("writeInterval", 0.01);
-  if (!(logInterval_ >= 0)) d.error("writeInterval", "expected a log interval >= 0 [s] (0: no paddle.dat)");
+  const double logInterval = d.getScalarOr("writeInterval", 0.01);
+  if (!(logInterval >= 0)) d.error("writeInterval", "expected a log interval >= 0 [s] (0: no paddle.dat)");
+  logs_ = logInterval > 0;
+  logSchedule_ = SampleSchedule(logInterval);
   omegaOverM1_ = 2 * M_PI / target.period / maker_.heightToStroke();
   if (target.order == 2 && !maker_.madsenValid())
     std::cerr << "Warning: wave maker '" << name << "': H L^2/d^3 = " << maker_.madsenParameter()
@@ -140,13 +142,11 @@ void PistonPaddle::prescribe(ParticleStore& ps, double t, double dt) {
 
 void PistonPaddle::log(double t, const std::vector<double>& U, const std::vector<double>& eta0,
                        const std::vector<double>& error) {
-  if (logInterval_ <= 0 || ctx_.caseRoot.empty() || (ctx_.comm && !ctx_.comm->master())) return;
-  if (t + 1e-12 < nextLog_) return;
-  nextLog_ = (std::floor(t / logInterval_ + 1e-9) + 1) * logInterval_;
+  if (!logs_ || ctx_.caseRoot.empty() || (ctx_.comm && !ctx_.comm->master()) || !logSchedule_.due(t)) return;
+  logSchedule_.advance(t);
   if (!log_) {
-    const auto dir = ctx_.caseRoot / "postProcessing" / name() / ctx_.startTimeName;
-    std::filesystem::create_directories(dir);
-    log_ = std::make_unique<std::ofstream>(dir / "paddle.dat");
+    log_ = std::make_unique<std::ofstream>(postProcessingDir(ctx_.caseRoot, name(), ctx_.startTimeName) /
+                                           "paddle.dat");
     *log_ << "# Paddle motion of wave maker " << name() << " (PistonPaddle.hpp), per plate k:\n"
           << "# X_k displacement from rest [m], U_k velocity [m/s], eta_k measured and target_k target\n"
           << "# elevation " << gaugeOffset_ << " m in front of the plate [m], error_k the high-passed\n"

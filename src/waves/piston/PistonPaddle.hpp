@@ -29,6 +29,7 @@
 #include <memory>
 #include <vector>
 
+#include "functionObjects/FunctionObject.hpp"
 #include "waves/PistonTransfer.hpp"
 #include "waves/WaveMaker.hpp"
 #include "waves/piston/WindowMean.hpp"
@@ -63,7 +64,8 @@ class PistonPaddle final : public WaveMaker {
   std::vector<double> front_, yc_;            // per plate: front face x at rest, centre y
   std::vector<double> X_, eta_;               // per plate: displacement from rest, last measured eta
   std::vector<waves::WindowMean> errorMean_;  // per plate: mean of eta_i - eta_0 over a period
-  double logInterval_ = 0, nextLog_ = -1e300;
+  bool logs_ = true;                          // writeInterval > 0
+  SampleSchedule logSchedule_;
   std::unique_ptr<std::ofstream> log_;
 };
 

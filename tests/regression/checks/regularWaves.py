@@ -7,13 +7,13 @@ reflection function object, and the pressure and velocity amplitudes at the prob
 
 Prints a table; exits 1 when a figure is beyond its tolerance (options)."""
 import argparse
-import glob
 import math
 import sys
 
 import numpy as np
 
 import metrics
+from records import latest
 
 g = 9.81
 
@@ -40,11 +40,6 @@ def heights(t, eta):
     """Zero-up-crossing wave heights."""
     up = np.where((eta[:-1] < 0) & (eta[1:] >= 0))[0]
     return np.array([eta[a:b + 1].max() - eta[a:b + 1].min() for a, b in zip(up[:-1], up[1:])])
-
-
-def latest(case, name, f):
-    files = sorted(glob.glob("%s/postProcessing/%s/*/%s" % (case, name, f)))
-    return files[-1] if files else None
 
 
 def main():

@@ -7,22 +7,11 @@ the RMS left over the gauges in the flume over --late, both after taking off eac
 still-water reading (t < 0.5 s); the residual is their ratio. Exits 1 when the residual is
 above --max-residual or below --min-residual (the contrast run without absorption)."""
 import argparse
-import glob
 import math
-import os
 import sys
 
-import numpy as np
-
 import metrics
-
-
-def latest(case, name, file):
-    runs = sorted(glob.glob(os.path.join(case, "postProcessing", name, "*", file)),
-                  key=lambda p: float(p.split(os.sep)[-2]))
-    if not runs:
-        sys.exit("no postProcessing/%s/*/%s in %s" % (name, file, case))
-    return runs[-1]
+from records import latest, surface_elevation
 
 
 ap = argparse.ArgumentParser(description=__doc__)
@@ -35,9 +24,9 @@ ap.add_argument("--min-residual", type=float, default=None)
 ap.add_argument("--json", default=None, help="write the figures to this JSON file (bin/validate)")
 a = ap.parse_args()
 f = latest(a.case, "surfaceElevation", "surfaceElevation.dat")
-xs = [float(l.split("(")[1].split()[0]) for l in open(f) if l.startswith("# Gauge")]
-d = np.loadtxt(f, comments="#", ndmin=2)
-t, eta = d[:, 0], d[:, 1:]
+if not f:
+    sys.exit("no postProcessing/surfaceElevation/*/surfaceElevation.dat in %s" % a.case)
+xs, t, eta = surface_elevation(f)
 if t[-1] < a.late[1] - 0.05:
     sys.exit("the record ends at %.2f s, before the late window's end %.2f s" % (t[-1], a.late[1]))
 eta = eta - eta[t < 0.5].mean(axis=0)
