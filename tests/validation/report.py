@@ -54,6 +54,14 @@ CASES = {
         columns=[("heightErrorMean", "mean H error", "{:+.1%}"), ("decayPerWavelength", "decay per L", "{:.2%}"),
                  ("decayCommonWindow", "decay per L, one window", "{:.2%}"), ("reflection", "K_R", "{:.3f}"),
                  ("velocityError1", "u amp. z = 0.25", "{:+.1%}")]),
+    "regularWaves2D-peer": dict(
+        title="Regular waves, 2D flume, against interFoam's cost (issue 6: 557 s for 12 s on 2 processes, "
+              "heights within 2 % at x = 2-6 m before reflections)", against="Stokes 2nd order",
+        error=("heightErrorMaxAt12", "worst H error at x = 2-6 m to 12 s", 1),
+        columns=[("wallAt12", "wall to t = 12 s [s]", "{:.0f}"), ("heightErrorMaxAt12", "worst H error 2-6 m to 12 s", "{:.1%}"),
+                 ("heightErrorMean", "mean H error 2-8 m to end", "{:+.1%}"), ("heightErrorMax", "worst", "{:.1%}"),
+                 ("rmsMisfit", "RMS / H", "{:.1%}"), ("decayPerWavelength", "decay per L", "{:.2%}"),
+                 ("driftMax", "level drift / H", "{:.2%}"), ("reflection", "K_R", "{:.3f}")]),
     "waveBasin3D": dict(
         title="3D wave basin, 2 m wide, periodic sides: uniformity across the width",
         against="the heights at y = 0.5, 1, 1.5 m (issue 6: spread <= 3 % at x = 6 m)",

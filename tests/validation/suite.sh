@@ -155,6 +155,33 @@ wavesNoAbsorption() {  # DX END: the paddle's active absorption off, for K_R's c
   check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
 }
 
+wavesPeer() {  # DX CFL END: issue 6's peer, interFoam (557 s for 12 s on 2 processes; heights within
+  # 2 % at x = 2-6 m before reflections): the tutorial at DX with cflNumber CFL, run to END; the
+  # figures to 12 s (heights at 2-6 m, wall time at t = 12 s) join those to END as *At12
+  run regularWaves2D-peer "dx$1-cfl$2-${3}s" regularWaves2D "setKey system/setupDict dx $1" \
+    "setKey system/controlDict endTime $3" "sed -i 's/window          (10 20);/window          (10 $3);/' system/controlDict" \
+    "sed -i 's/^    cflNumber  *0.2;/    cflNumber   $2;/' constant/sphProperties" || return 0
+  check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
+  $PY "$checks/regularWaves.py" . --t1 12 --xmax 6 --json ../to12.json > ../check12.txt 2>&1
+  $PY - ../metrics.json ../to12.json log.wcsphSolver* <<'P'
+import json, re, sys
+sys.path.insert(0, __import__("os").environ["checks"])
+import metrics
+def seconds(w):  # the progress line's wall: 1h20m24s, 11m21s, 58.3s
+    m = re.fullmatch(r"(?:(\d+)h)?(?:(\d+)m)?([\d.]+)s", w)
+    return 3600 * int(m.group(1) or 0) + 60 * int(m.group(2) or 0) + float(m.group(3))
+first = min(sys.argv[3:], key=lambda f: (not f.endswith("part1"), f))  # the first sitting's log
+wall = None  # unless the first sitting reached 12 s
+for line in open(first):
+    m = re.match(r"Time = ([\d.e+-]+) .* wall (\S+)", line)
+    if m and float(m.group(1)) >= 12 and wall is None:
+        wall = seconds(m.group(2))
+t12 = json.load(open(sys.argv[2]))
+metrics.save(sys.argv[1], wallAt12=wall, heightErrorMaxAt12=t12["heightErrorMax"],
+             heightErrorMeanAt12=t12["heightErrorMean"])
+P
+}
+
 cylinderCases() {  # DX CASE...: the paper's §6, A (H = 6 cm; force and moment within 10 %) and B (10 cm)
   local dx=$1 c H tol
   shift
@@ -232,6 +259,7 @@ suite() {
       wavesDissipation 0.02 20
       wavesNoAbsorption 0.02 60
       wavesLadder 60 0.012 0.02
+      wavesPeer 0.01 0.4 60
       sphericLadder 2 0.0367 0.0275 0.0183
       sphericLadder 6 0.0275
       basin3D 0.1 0.05
