@@ -72,6 +72,14 @@ CASES = {
         against="MacCamy & Fuchs (1954), linear diffraction (case B: the excess over it; the paper: 12 % and 15 %)",
         error=("forceError", "force amplitude / MacCamy-Fuchs - 1", 1),
         columns=[("forceError", "force", "{:+.1%}"), ("momentError", "moment", "{:+.1%}")]),
+    "verticalCylinder3D-half": dict(
+        title="The cylinder on the basin's half (symmetry plane through its axis; loads doubled)",
+        against="MacCamy & Fuchs (1954), linear diffraction; also against it for the height arriving at x = 4 m",
+        error=("forceError", "force amplitude / MacCamy-Fuchs - 1", 1),
+        columns=[("forceError", "force", "{:+.1%}"), ("momentError", "moment", "{:+.1%}"),
+                 ("incidentHeightRatio", "H at x = 4 m / H", "{:.3f}"),
+                 ("forceErrorIncident", "force (arriving H)", "{:+.1%}"),
+                 ("momentErrorIncident", "moment (arriving H)", "{:+.1%}")]),
     "verticalBreakwater3D": dict(
         title="Waves on a vertical breakwater's head (paper §5)",
         against="the same basin without the breakwater (Lara et al.'s data are not public)",

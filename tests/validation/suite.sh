@@ -27,6 +27,9 @@ setModels() {
   [ "$4" = none ] || echo "turbulence $4;" >> $f
 }
 
+# setWindow FROM TO: the regular waves' analysis window (the tutorial's reflection and gauges, 10-20 s).
+setWindow() { sed -i "s/window          (10 20);/window          ($1 $2);/" system/controlDict; }
+
 # run CASE LABEL TUTORIAL COMMAND...: a fresh copy of the tutorial, the commands (setKey ...,
 # setModels ...) applied in it, setupCase and the solver on $threads threads, the run's cost
 # and stability figures. Leaves the shell in the case folder; returns 1 if nothing to do. A run
@@ -113,7 +116,7 @@ wavesLadder() {  # END DX...: regular waves, window from 8 s (quick) or 10 s to 
   [ "$end" -lt 20 ] && from=8
   for dx in "$@"; do
     run regularWaves2D "dx$dx-${end}s" regularWaves2D "setKey system/setupDict dx $dx" \
-      "setKey system/controlDict endTime $end" "sed -i 's/window          (10 20);/window          ($from $end);/' system/controlDict" ||
+      "setKey system/controlDict endTime $end" "setWindow $from $end" ||
       continue
     check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
   done
@@ -150,7 +153,7 @@ wavesNoAbsorption() {  # DX END: the paddle's active absorption off, for K_R's c
   # reflection window is 10 s to END, as wavesLadder's run to END with it on (a wave re-reflected
   # by the paddle reaches x = 4 m after about 20 s)
   run regularWaves2D-dissipation "dx$1-noAbsorption-${2}s" regularWaves2D "setKey system/setupDict dx $1" \
-    "setKey system/controlDict endTime $2" "sed -i 's/window          (10 20);/window          (10 $2);/' system/controlDict" \
+    "setKey system/controlDict endTime $2" "setWindow 10 $2" \
     "sed -i 's/activeAbsorption yes;/activeAbsorption no; /' constant/waveProperties" || return 0
   check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
 }
@@ -159,26 +162,17 @@ wavesPeer() {  # DX CFL END: issue 6's peer, interFoam (557 s for 12 s on 2 proc
   # 2 % at x = 2-6 m before reflections): the tutorial at DX with cflNumber CFL, run to END; the
   # figures to 12 s (heights at 2-6 m, wall time at t = 12 s) join those to END as *At12
   run regularWaves2D-peer "dx$1-cfl$2-${3}s" regularWaves2D "setKey system/setupDict dx $1" \
-    "setKey system/controlDict endTime $3" "sed -i 's/window          (10 20);/window          (10 $3);/' system/controlDict" \
+    "setKey system/controlDict endTime $3" "setWindow 10 $3" \
     "sed -i 's/^    cflNumber  *0.2;/    cflNumber   $2;/' constant/sphProperties" || return 0
   check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
   $PY "$checks/regularWaves.py" . --t1 12 --xmax 6 --json ../to12.json > ../check12.txt 2>&1
-  $PY - ../metrics.json ../to12.json log.wcsphSolver* <<'P'
-import json, re, sys
+  $PY "$checks/runSummary.py" . --wall-at 12 --json ../metrics.json > /dev/null
+  $PY - ../metrics.json ../to12.json <<'P'
+import json, sys
 sys.path.insert(0, __import__("os").environ["checks"])
 import metrics
-def seconds(w):  # the progress line's wall: 1h20m24s, 11m21s, 58.3s
-    m = re.fullmatch(r"(?:(\d+)h)?(?:(\d+)m)?([\d.]+)s", w)
-    return 3600 * int(m.group(1) or 0) + 60 * int(m.group(2) or 0) + float(m.group(3))
-first = min(sys.argv[3:], key=lambda f: (not f.endswith("part1"), f))  # the first sitting's log
-wall = None  # unless the first sitting reached 12 s
-for line in open(first):
-    m = re.match(r"Time = ([\d.e+-]+) .* wall (\S+)", line)
-    if m and float(m.group(1)) >= 12 and wall is None:
-        wall = seconds(m.group(2))
 t12 = json.load(open(sys.argv[2]))
-metrics.save(sys.argv[1], wallAt12=wall, heightErrorMaxAt12=t12["heightErrorMax"],
-             heightErrorMeanAt12=t12["heightErrorMean"])
+metrics.save(sys.argv[1], heightErrorMaxAt12=t12["heightErrorMax"], heightErrorMeanAt12=t12["heightErrorMean"])
 P
 }
 
@@ -192,6 +186,23 @@ cylinderCases() {  # DX CASE...: the paper's §6, A (H = 6 cm; force and moment 
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" ||
       continue
     check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --json ../metrics.json $tol
+  done
+}
+
+cylinderHalf() {  # DX CFL CASE...: the cylinder at a finer DX for case A's cost: the basin's half
+  # y <= 2.5 m, with a wall on the symmetry plane through the axis (the force and moment on
+  # the half-cylinder doubled), cflNumber CFL; the gauges on the plane moved to y = 2.4 m
+  local dx=$1 cfl=$2 c H tol f=system/setupDict
+  shift 2
+  for c in "$@"; do
+    H=0.06 tol="--tol 0.1"
+    [ "$c" = B ] && H=0.10 tol=""
+    run verticalCylinder3D-half "case$c-dx$dx-cfl$cfl" verticalCylinder3D "setKey $f dx $dx" \
+      "sed -i 's/(12.1  5.1  1.5)/(12.1  2.6  1.5)/; s/(12 5 0.8)/(12 2.5 0.8)/; s/(0.2 5 0.8)/(0.2 2.5 0.8)/' $f" \
+      "sed -i 's/(12 5 \$depth)/(12 2.5 \$depth)/' $f" "sed -i 's/ 2.5) (/ 2.4) (/g' system/controlDict" \
+      "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
+      "sed -i 's/^    cflNumber  *0.2;/    cflNumber   $cfl;/' constant/sphProperties" || continue
+    check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --factor 2 --json ../metrics.json $tol
   done
 }
 
@@ -264,6 +275,7 @@ suite() {
       sphericLadder 6 0.0275
       basin3D 0.1 0.05
       cylinderCases 0.05 A B
+      cylinderHalf 0.035 0.4 A
       breakwaterCases 0.02
       stability sloshingTank2D sloshingTank2D 10 0.01
       stability sloshingTank2D sloshingTank2D 10 0.005

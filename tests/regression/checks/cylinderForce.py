@@ -41,20 +41,36 @@ def main():
     ap.add_argument("--name", default="cylinder")
     ap.add_argument("--window", type=float, nargs=2, required=True)
     ap.add_argument("--tol", type=float, default=None, help="allowed |amplitude / MacCamy-Fuchs - 1|")
+    ap.add_argument("--factor", type=float, default=1.0,
+                    help="scales force and moment: 2 for the half-cylinder of a basin halved on its symmetry plane")
+    ap.add_argument("--incident", type=float, nargs=2, default=(6.0, 8.4),
+                    help="window [s] of the first gauge (x = 4 m) before the cylinder's scattered waves return")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     F0, M0, _ = ppp.maccamy_fuchs(a.H, a.T, a.d, a.a)
     f = np.loadtxt(latest(a.case, a.name, "force.dat"), comments="#")
     m = np.loadtxt(latest(a.case, a.name, "moment.dat"), comments="#")
     sel = (f[:, 0] >= a.window[0]) & (f[:, 0] <= a.window[1])
-    Fa = amplitude(f[sel, 0], f[sel, 1], a.T)
-    Ma = amplitude(m[sel, 0], m[sel, 2], a.T)
+    Fa = a.factor * amplitude(f[sel, 0], f[sel, 1], a.T)
+    Ma = a.factor * amplitude(m[sel, 0], m[sel, 2], a.T)
     ef, em = Fa / F0 - 1, Ma / M0 - 1
-    print("cylinder a = %g m, H = %g m, T = %g s, d = %g m, window %g-%g s" % (a.a, a.H, a.T, a.d, *a.window))
+    print("cylinder a = %g m, H = %g m, T = %g s, d = %g m, window %g-%g s" % (a.a, a.H, a.T, a.d, *a.window) +
+          (", loads x %g (symmetry)" % a.factor if a.factor != 1 else ""))
     print("  force amplitude  %.3f N   MacCamy & Fuchs %.3f N    %+.1f %%" % (Fa, F0, 100 * ef))
     print("  moment amplitude %.3f N m MacCamy & Fuchs %.3f N m  %+.1f %%" % (Ma, M0, 100 * em))
+    extra = {}
+    g = latest(a.case, "surfaceElevation", "surfaceElevation.dat")
+    if g is not None:  # linear theory scales with H: the loads against the height that arrives
+        e = np.loadtxt(g, comments="#")
+        w = (e[:, 0] >= a.incident[0]) & (e[:, 0] <= a.incident[1])
+        Hin = 2 * amplitude(e[w, 0], e[w, 1], a.T)
+        extra = dict(incidentHeightRatio=Hin / a.H, forceErrorIncident=Fa / (F0 * Hin / a.H) - 1,
+                     momentErrorIncident=Ma / (M0 * Hin / a.H) - 1)
+        print("  incident height at the first gauge, %g-%g s: %.4f m = %.3f H; against MacCamy & Fuchs for it:"
+              " force %+.1f %%, moment %+.1f %%" % (*a.incident, Hin, Hin / a.H, 100 * extra["forceErrorIncident"],
+                                                   100 * extra["momentErrorIncident"]))
     ok = a.tol is None or (abs(ef) <= a.tol and abs(em) <= a.tol)
-    metrics.save(a.json, forceError=ef, momentError=em, ok=bool(ok))
+    metrics.save(a.json, forceError=ef, momentError=em, ok=bool(ok), **extra)
     print("cylinder:", "ok" if ok else "FAILED")
     return 0 if ok else 1
 

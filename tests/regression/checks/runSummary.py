@@ -82,6 +82,26 @@ def fromText(text):
     return out
 
 
+def seconds(w):
+    """The progress line's wall: 1h20m24s, 11m21s, 58.3s."""
+    m = re.fullmatch(r"(?:(\d+)h)?(?:(\d+)m)?([\d.]+)s", w)
+    return 3600 * int(m.group(1) or 0) + 60 * int(m.group(2) or 0) + float(m.group(3))
+
+
+def wallAt(case, T):
+    """Wall seconds at which the first sitting's progress line reached simulated time T (None if
+    it did not: a later sitting's wall would not count the earlier ones')."""
+    path = os.path.join(case, "log.wcsphSolver")
+    first = path + ".part1" if os.path.exists(path + ".part1") else path
+    if not os.path.exists(first):
+        return None
+    for line in open(first, errors="replace"):
+        m = re.match(r"Time = ([\d.e+-]+) .* wall (\S+)", line)
+        if m and float(m.group(1)) >= T:
+            return seconds(m.group(2))
+    return None
+
+
 def energy(d, g, c0, rho0, gamma):
     f = d["type"] == 0
     m, rho = d["mass"][f], d["density"][f].astype(float)
@@ -122,7 +142,14 @@ def main():
     ap.add_argument("--json", default=None)
     ap.add_argument("--stable", action="store_true",
                     help="exit 1 (and record ok false) unless the run finished, lost no particle and none crossed a wall")
+    ap.add_argument("--wall-at", type=float, default=None, metavar="T",
+                    help="only the wall time at which the first sitting reached simulated time T (wallAtT)")
     a = ap.parse_args()
+    if a.wall_at is not None:
+        w = wallAt(a.case, a.wall_at)
+        print("wallAt%g %s" % (a.wall_at, w))
+        metrics.save(a.json, **{"wallAt%g" % a.wall_at: w})
+        return 0
     out = fromLog(a.case)
     ts = particles.times(a.case)
     if ts:
