@@ -38,6 +38,9 @@ printf 'FoamFile { version 2.0; format ascii; class dictionary; object wavePrope
 expectError "unknown wave-maker patch" "waveProperties:" "patch" "flap" "valid: tank column"
 echo 'absorbingZones { end { type damper; x0 3; length 1; } }' > constant/waveProperties
 expectError "unknown absorbing zone" "waveProperties:" "type" "damper" "sponge"
+echo 'absorbingZones { end { type sponge; x0 3; length 1; } }' > constant/waveProperties
+sed -i 's/type        symplectic;/type        verlet;/' constant/sphProperties
+expectError "verlet with a sponge" "sphProperties:" "type" "verlet" "sponge" "symplectic"
 rm constant/waveProperties
 rm -rf 0
 expectError "no start time folder" "setupCase"

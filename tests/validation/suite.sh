@@ -206,14 +206,19 @@ cylinderHalf() {  # DX CFL CASE...: the cylinder at a finer DX for case A's cost
   done
 }
 
-breakwaterCases() {  # DX: the paper's §5 basin with and without the breakwater (reflection, diffraction)
-  local dx=$1
-  run verticalBreakwater3D-without "dx$dx" verticalBreakwater3D "setKey system/setupDict dx $dx" \
+breakwaterCases() {  # DX [CFL]: the paper's §5 basin with and without the breakwater (reflection,
+  # diffraction); cflNumber CFL (default the tutorial's 0.2) joins the label when given
+  local dx=$1 label=dx$1 cfl=()
+  if [ -n "${2:-}" ]; then
+    label=dx$1-cfl$2 cfl=("sed -i 's/^    cflNumber  *0.2;/    cflNumber   $2;/' constant/sphProperties")
+  fi
+  run verticalBreakwater3D-without "$label" verticalBreakwater3D "setKey system/setupDict dx $dx" \
     "setKey system/controlDict endTime 19" "sed -i '/^    breakwater /,/^    }/d' system/setupDict" \
-    "sed -i '/^    breakwater\$/,/^    }/d' system/controlDict" && check $PY "$checks/runSummary.py" . --stable --json ../metrics.json
-  run verticalBreakwater3D "dx$dx" verticalBreakwater3D "setKey system/setupDict dx $dx" \
-    "setKey system/controlDict endTime 19" || return 0
-  check $PY "$checks/breakwater.py" . "../../../verticalBreakwater3D-without/dx$dx/case" --window 13 19 --json ../metrics.json
+    "sed -i '/^    breakwater\$/,/^    }/d' system/controlDict" "${cfl[@]}" &&
+    check $PY "$checks/runSummary.py" . --stable --json ../metrics.json
+  run verticalBreakwater3D "$label" verticalBreakwater3D "setKey system/setupDict dx $dx" \
+    "setKey system/controlDict endTime 19" "${cfl[@]}" || return 0
+  check $PY "$checks/breakwater.py" . "../../../verticalBreakwater3D-without/$label/case" --window 13 19 --json ../metrics.json
 }
 
 basin3D() {  # DX...: waveBasin3D, the waves' uniformity across the width at x = 6 m (<= 3 %)
@@ -276,6 +281,7 @@ suite() {
       basin3D 0.1 0.05
       cylinderCases 0.05 A B
       cylinderHalf 0.035 0.4 A
+      breakwaterCases 0.03125 0.4
       breakwaterCases 0.02
       stability sloshingTank2D sloshingTank2D 10 0.01
       stability sloshingTank2D sloshingTank2D 10 0.005

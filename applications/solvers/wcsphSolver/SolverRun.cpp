@@ -241,6 +241,15 @@ int runSolver(const ArgList& args, const Communicator& comm) {
       for (const std::string& key : zones.keys()) {
         const Dictionary& z = zones.subDict(key);
         z.getChoice("type", {"sponge"});  // the one kind so far (an unknown word lists it)
+        // Leapfrog (Verlet's 2 dt step) is unstable under damping: its parasitic root grows
+        // by about 1 + gamma dt per step, and the sponge's gamma ~ alpha c0 / h is too large
+        // for the Euler step every 40 steps to hold (regularWaves2D blew up at step 65).
+        if (s.integrator == IntegratorType::verlet)
+          sphDict.subDict("timeIntegration")
+              .error("type",
+                     "verlet cannot run with a sponge layer (constant/waveProperties absorbingZones " + key +
+                         "): its leapfrog step is unstable under the sponge's strong damping; "
+                         "valid with a sponge: symplectic");
         sponges.push_back(std::make_unique<SpongeLayer>(z, s.h(), s.c0, s.dimension));
         scheme->addForceTerm(sponges.back().get());
       }
