@@ -191,7 +191,9 @@ cylinderCases() {  # DX CASE...: the paper's §6, A (H = 6 cm; force and moment 
 
 cylinderHalf() {  # DX CFL CASE...: the cylinder at a finer DX for case A's cost: the basin's half
   # y <= 2.5 m, with a wall on the symmetry plane through the axis (the force and moment on
-  # the half-cylinder doubled), cflNumber CFL; the gauges on the plane moved to y = 2.4 m
+  # the half-cylinder doubled), cflNumber CFL; the gauges on the plane moved to y = 2.4 m. A DX
+  # that divides the depth 0.5 m and the half width 2.5 m (0.5/14) keeps both exact: fluid boxes
+  # are filled at dx from their lower corner
   local dx=$1 cfl=$2 c H tol f=system/setupDict
   shift 2
   for c in "$@"; do
@@ -280,7 +282,7 @@ suite() {
       sphericLadder 6 0.0275
       basin3D 0.1 0.05
       cylinderCases 0.05 A B
-      cylinderHalf 0.035 0.4 A
+      cylinderHalf 0.0357143 0.4 A
       breakwaterCases 0.03125 0.4
       breakwaterCases 0.02
       stability sloshingTank2D sloshingTank2D 10 0.01
