@@ -43,8 +43,9 @@ def main():
     ap.add_argument("--tol", type=float, default=None, help="allowed |amplitude / MacCamy-Fuchs - 1|")
     ap.add_argument("--factor", type=float, default=1.0,
                     help="scales force and moment: 2 for the half-cylinder of a basin halved on its symmetry plane")
-    ap.add_argument("--incident", type=float, nargs=2, default=(6.0, 8.4),
-                    help="window [s] of the first gauge (x = 4 m) before the cylinder's scattered waves return")
+    ap.add_argument("--incident", type=float, nargs=2, default=(7.0, 9.4),
+                    help="window [s] of the first gauge (x = 4 m): the wave at full height there (from 7 s; group "
+                         "speed 1.1 m/s), before the bulk of the cylinder's scattered waves returns (about 10 s)")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     F0, M0, _ = ppp.maccamy_fuchs(a.H, a.T, a.d, a.a)
