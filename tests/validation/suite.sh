@@ -189,21 +189,27 @@ cylinderCases() {  # DX CASE...: the paper's §6, A (H = 6 cm; force and moment 
   done
 }
 
-cylinderHalf() {  # DX CFL CASE...: the cylinder at a finer DX for case A's cost: the basin's half
-  # y <= 2.5 m, with a wall on the symmetry plane through the axis (the force and moment on
+cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's cost: the basin's
+  # half y <= 2.5 m, with a wall on the symmetry plane through the axis (the force and moment on
   # the half-cylinder doubled), cflNumber CFL; the gauges on the plane moved to y = 2.4 m. A DX
-  # that divides the depth 0.5 m and the half width 2.5 m (0.5/14) keeps both exact: fluid boxes
-  # are filled at dx from their lower corner
-  local dx=$1 cfl=$2 c H tol f=system/setupDict
-  shift 2
+  # that divides the depth 0.5 m and the half width 2.5 m (0.5/14, 0.05) keeps both exact: fluid
+  # boxes are filled at dx from their lower corner. WALL: paper (the modified DBC as the paper)
+  # or dfp (densityFromPressure yes). With the paper's walls the fluid column beside a vertical
+  # wall is pinned (docs/models.md), so the symmetry wall is not a symmetry plane; dfp frees it.
+  # The cylinder comes first in setupDict, so that the wall keeps its particles inside it: else
+  # the fluid leaks through the seam where the cylinder meets the symmetry wall
+  local dx=$1 cfl=$2 wall=$3 c H tol f=system/setupDict w=""
+  shift 3
+  [ "$wall" = dfp ] && w="s/^    beta  *0.7;/    beta        0.7;\n    densityFromPressure yes;/"
   for c in "$@"; do
     H=0.06 tol="--tol 0.1"
     [ "$c" = B ] && H=0.10 tol=""
-    run verticalCylinder3D-half "case$c-dx$dx-cfl$cfl" verticalCylinder3D "setKey $f dx $dx" \
+    run verticalCylinder3D-half "case$c-dx$dx-cfl$cfl-$wall" verticalCylinder3D "setKey $f dx $dx" \
       "sed -i 's/(12.1  5.1  1.5)/(12.1  2.6  1.5)/; s/(12 5 0.8)/(12 2.5 0.8)/; s/(0.2 5 0.8)/(0.2 2.5 0.8)/' $f" \
       "sed -i 's/(12 5 \$depth)/(12 2.5 \$depth)/' $f" "sed -i 's/ 2.5) (/ 2.4) (/g' system/controlDict" \
+      "perl -0pi -e 's/(geometry\n\{\n)(.*?)(    cylinder[^\n]*\n    \{.*?\n    \}\n)/\$1\$3\$2/s' $f" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
-      "sed -i 's/^    cflNumber  *0.2;/    cflNumber   $cfl;/' constant/sphProperties" || continue
+      "sed -i 's/^    cflNumber  *0.2;/    cflNumber   $cfl;/; $w' constant/sphProperties" || continue
     check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --factor 2 --json ../metrics.json $tol
   done
 }
@@ -282,7 +288,8 @@ suite() {
       sphericLadder 6 0.0275
       basin3D 0.1 0.05
       cylinderCases 0.05 A B
-      cylinderHalf 0.0357143 0.4 A
+      cylinderHalf 0.05 0.4 dfp A
+      cylinderHalf 0.0357143 0.4 dfp A
       breakwaterCases 0.03125 0.4
       breakwaterCases 0.02
       stability sloshingTank2D sloshingTank2D 10 0.01
