@@ -1,5 +1,5 @@
 #!/bin/bash
-# The fluid column beside a vertical wall (docs/models.md, "Walls"): a standing wave of
+# The fluid column beside a vertical wall (docs/departures.md, densityFromPressure): a standing wave of
 # amplitude 5 cm (standingWave2D's, k = pi, d = 0.5 m) in a channel 0.3 m wide with side walls,
 # dx 0.05, two periods. With the paper's modified DBC the wall particles' own density keeps
 # the compression of the water that rose past them, and the column next to each wall is held

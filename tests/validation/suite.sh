@@ -195,7 +195,7 @@ cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's
   # that divides the depth 0.5 m and the half width 2.5 m (0.5/14, 0.05) keeps both exact: fluid
   # boxes are filled at dx from their lower corner. WALL: paper (the modified DBC as the paper)
   # or dfp (densityFromPressure yes). With the paper's walls the fluid column beside a vertical
-  # wall is pinned (docs/models.md), so the symmetry wall is not a symmetry plane; dfp frees it.
+  # wall is pinned (docs/departures.md), so the symmetry wall is not a symmetry plane; dfp frees it.
   # The cylinder comes first in setupDict, so that the wall keeps its particles inside it: else
   # the fluid leaks through the seam where the cylinder meets the symmetry wall
   local dx=$1 cfl=$2 wall=$3 c H tol f=system/setupDict w=""
