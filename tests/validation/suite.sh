@@ -214,18 +214,24 @@ cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's
   done
 }
 
-breakwaterCases() {  # DX [CFL]: the paper's §5 basin with and without the breakwater (reflection,
-  # diffraction); cflNumber CFL (default the tutorial's 0.2) joins the label when given
-  local dx=$1 label=dx$1 cfl=()
+breakwaterCases() {  # DX [CFL [WALL]]: the paper's §5 basin with and without the breakwater
+  # (reflection, diffraction); cflNumber CFL (default the tutorial's 0.2) and WALL dfp
+  # (densityFromPressure yes: the column beside the side walls free, docs/departures.md) join
+  # the label when given
+  local dx=$1 label=dx$1 ops=()
   if [ -n "${2:-}" ]; then
-    label=dx$1-cfl$2 cfl=("sed -i 's/^    cflNumber  *0.2;/    cflNumber   $2;/' constant/sphProperties")
+    label=$label-cfl$2 ops=("sed -i 's/^    cflNumber  *0.2;/    cflNumber   $2;/' constant/sphProperties")
+  fi
+  if [ "${3:-}" = dfp ]; then
+    label=$label-dfp
+    ops+=("sed -i 's/^    beta  *0.7;/    beta        0.7;\n    densityFromPressure yes;/' constant/sphProperties")
   fi
   run verticalBreakwater3D-without "$label" verticalBreakwater3D "setKey system/setupDict dx $dx" \
     "setKey system/controlDict endTime 19" "sed -i '/^    breakwater /,/^    }/d' system/setupDict" \
-    "sed -i '/^    breakwater\$/,/^    }/d' system/controlDict" "${cfl[@]}" &&
+    "sed -i '/^    breakwater\$/,/^    }/d' system/controlDict" "${ops[@]}" &&
     check $PY "$checks/runSummary.py" . --stable --json ../metrics.json
   run verticalBreakwater3D "$label" verticalBreakwater3D "setKey system/setupDict dx $dx" \
-    "setKey system/controlDict endTime 19" "${cfl[@]}" || return 0
+    "setKey system/controlDict endTime 19" "${ops[@]}" || return 0
   check $PY "$checks/breakwater.py" . "../../../verticalBreakwater3D-without/$label/case" --window 13 19 --json ../metrics.json
 }
 
@@ -290,7 +296,7 @@ suite() {
       cylinderCases 0.05 A B
       cylinderHalf 0.05 0.4 dfp A
       cylinderHalf 0.0357143 0.4 dfp A
-      breakwaterCases 0.03125 0.4
+      breakwaterCases 0.03125 0.4 dfp
       breakwaterCases 0.02
       stability sloshingTank2D sloshingTank2D 10 0.01
       stability sloshingTank2D sloshingTank2D 10 0.005
