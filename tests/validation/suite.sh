@@ -295,7 +295,7 @@ suite() {
       basin3D 0.1 0.05
       cylinderCases 0.05 A B
       cylinderHalf 0.05 0.4 dfp A
-      cylinderHalf 0.0357143 0.4 dfp A
+      cylinderHalf 0.05 0.4 paper A
       breakwaterCases 0.03125 0.4 dfp
       breakwaterCases 0.02
       stability sloshingTank2D sloshingTank2D 10 0.01
