@@ -1,0 +1,50 @@
+#!/bin/bash
+# The forces function object on a curved body: a circle of radius a = 0.23 m (the cylinder's)
+# held 0.5 m deep in still water at dx 0.025 (a/dx 9.2) takes a vertical force equal to its
+# buoyancy rho0 g pi a^2 within 4 % (2D: per metre). Measured in session 11: +2.6 % at
+# dx 0.025 and +5.9 % at dx 0.05 (a/dx 4.6): the fluid keeps a gap of about a particle from
+# the wall, so the body acts a little larger.
+. "$(dirname "$0")/common.sh.inc"
+freshCase buoyancyCircle2D hydrostaticTank2D
+setKey system/setupDict dx 0.025
+setKey system/setupDict depth 1.0
+setKey system/controlDict endTime 2
+setKey system/controlDict writeInterval 1
+sed -i 's/max     (1 0 0.6);/max     (1.5 0 1.4);/; s/max     (1 0 \$depth);/max     (1.5 0 $depth);/' system/setupDict
+$PY - <<'P'
+p = "system/setupDict"
+s = open(p).read()
+k = s.rindex("}")  # the circle after the water, so that it removes the fluid inside it
+s = s[:k] + """    circle
+    {
+        type    sphere;
+        role    structure;
+        centre  (0.75 0 0.5);
+        radius  0.23;
+    }
+""" + s[k:]
+open(p, "w").write(s)
+c = "system/controlDict"
+t = open(c).read()
+t = t[:t.index("functions")] + """functions
+{
+    circle { type forces; patches (circle); CofR (0.75 0 0.5); writeInterval 0.01; }
+}
+"""
+open(c, "w").write(t)
+P
+setupCase > log.setupCase || fail "setupCase: $(tail -3 log.setupCase)"
+grep -q "circle" log.setupCase || fail "no circle group: $(cat log.setupCase)"
+wcsphSolver > log.wcsphSolver 2>&1 || fail "solver: $(tail -3 log.wcsphSolver)"
+$PY - <<'P'
+import sys
+import numpy as np
+f = np.loadtxt("postProcessing/circle/0/force.dat", comments="#")
+B = 1000 * 9.81 * np.pi * 0.23 ** 2
+last = f[f[:, 0] >= 1.0]
+fz = last[:, 3].mean()
+print(f"circle: mean Fz over t = 1-2 s = {fz:.2f} N/m, buoyancy {B:.2f} N/m ({100 * (fz / B - 1):+.2f} %);"
+      f" Fx {last[:, 1].mean():.3f} N/m")
+sys.exit(0 if abs(fz / B - 1) <= 0.04 else 1)
+P
+echo "buoyancyCircle2D: OK"
