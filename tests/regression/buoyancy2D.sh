@@ -43,15 +43,5 @@ P
 setupCase > log.setupCase || fail "setupCase: $(tail -3 log.setupCase)"
 grep -q "block" log.setupCase || fail "no block group: $(cat log.setupCase)"
 wcsphSolver > log.wcsphSolver 2>&1 || fail "solver: $(tail -3 log.wcsphSolver)"
-$PY - <<'P'
-import sys
-import numpy as np
-f = np.loadtxt("postProcessing/block/0/force.dat", comments="#")
-B = 1000 * 9.81 * 0.2 * 0.2
-last = f[f[:, 0] >= 1.0]
-fz = last[:, 3].mean()
-print(f"block: mean Fz over t = 1-2 s = {fz:.2f} N/m, buoyancy {B:.2f} N/m ({100 * (fz / B - 1):+.2f} %);"
-      f" Fx {last[:, 1].mean():.3f} N/m")
-sys.exit(0 if abs(fz / B - 1) <= 0.02 else 1)
-P
+$PY "$checks/buoyancy.py" block --volume "0.04" --tol 0.02 || fail "block: Fz off its buoyancy"
 echo "buoyancy2D: OK"

@@ -36,15 +36,5 @@ P
 setupCase > log.setupCase || fail "setupCase: $(tail -3 log.setupCase)"
 grep -q "circle" log.setupCase || fail "no circle group: $(cat log.setupCase)"
 wcsphSolver > log.wcsphSolver 2>&1 || fail "solver: $(tail -3 log.wcsphSolver)"
-$PY - <<'P'
-import sys
-import numpy as np
-f = np.loadtxt("postProcessing/circle/0/force.dat", comments="#")
-B = 1000 * 9.81 * np.pi * 0.23 ** 2
-last = f[f[:, 0] >= 1.0]
-fz = last[:, 3].mean()
-print(f"circle: mean Fz over t = 1-2 s = {fz:.2f} N/m, buoyancy {B:.2f} N/m ({100 * (fz / B - 1):+.2f} %);"
-      f" Fx {last[:, 1].mean():.3f} N/m")
-sys.exit(0 if abs(fz / B - 1) <= 0.04 else 1)
-P
+$PY "$checks/buoyancy.py" circle --volume "$($PY -c 'import math; print(math.pi * 0.23 ** 2)')" --tol 0.04 || fail "circle: Fz off its buoyancy"
 echo "buoyancyCircle2D: OK"
