@@ -29,6 +29,16 @@ setModels() {
 
 # setWindow FROM TO: the regular waves' analysis window (the tutorial's reflection and gauges, 10-20 s).
 setWindow() { sed -i "s/window          (10 20);/window          ($1 $2);/" system/controlDict; }
+# setCfl CFL: the tutorial's cflNumber 0.2 replaced. setWalls dfp: the modified DBC with
+# densityFromPressure yes (the column beside a vertical wall free, docs/departures.md); paper: as is.
+setCfl() { sed -i "s/^    cflNumber  *0.2;/    cflNumber   $1;/" constant/sphProperties; }
+setWalls() {
+  case $1 in
+    paper) ;;
+    dfp) sed -i 's/^    beta  *0.7;/    beta        0.7;\n    densityFromPressure yes;/' constant/sphProperties ;;
+    *) echo "setWalls: paper or dfp, not '$1'" >&2; return 1 ;;
+  esac
+}
 
 # run CASE LABEL TUTORIAL COMMAND...: a fresh copy of the tutorial, the commands (setKey ...,
 # setModels ...) applied in it, setupCase and the solver on $threads threads, the run's cost
@@ -140,7 +150,7 @@ wavesDissipation() {  # DX END: where the height goes (docs/waves.md): one chang
       delta0.05) op="sed -i 's/^    delta  *0.1;/    delta       0.05;/' $f" ;;
       delta0.02) op="sed -i 's/^    delta  *0.1;/    delta       0.02;/' $f" ;;
       nu0) op="setKey constant/physicalProperties nu 0" ;;
-      cfl0.1) op="sed -i 's/^    cflNumber  *0.2;/    cflNumber   0.1;/' $f" ;;
+      cfl0.1) op="setCfl 0.1" ;;
       hCoef1.5) op="setKey $f hCoef 1.5" ;;  # the kernel before session 6
     esac
     run regularWaves2D-dissipation "dx$dx-$label" regularWaves2D "setKey system/setupDict dx $dx" \
@@ -163,7 +173,7 @@ wavesPeer() {  # DX CFL END: issue 6's peer, interFoam (557 s for 12 s on 2 proc
   # figures to 12 s (heights at 2-6 m, wall time at t = 12 s) join those to END as *At12
   run regularWaves2D-peer "dx$1-cfl$2-${3}s" regularWaves2D "setKey system/setupDict dx $1" \
     "setKey system/controlDict endTime $3" "setWindow 10 $3" \
-    "sed -i 's/^    cflNumber  *0.2;/    cflNumber   $2;/' constant/sphProperties" || return 0
+    "setCfl $2" || return 0
   check $PY "$checks/regularWaves.py" . --json ../metrics.json $wavesTol
   $PY "$checks/regularWaves.py" . --t1 12 --xmax 6 --json ../to12.json > ../check12.txt 2>&1
   $PY "$checks/runSummary.py" . --wall-at 12 --json ../metrics.json > /dev/null
@@ -198,9 +208,8 @@ cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's
   # wall is pinned (docs/departures.md), so the symmetry wall is not a symmetry plane; dfp frees it.
   # The cylinder comes first in setupDict, so that the wall keeps its particles inside it: else
   # the fluid leaks through the seam where the cylinder meets the symmetry wall
-  local dx=$1 cfl=$2 wall=$3 c H tol f=system/setupDict w=""
+  local dx=$1 cfl=$2 wall=$3 c H tol f=system/setupDict
   shift 3
-  [ "$wall" = dfp ] && w="s/^    beta  *0.7;/    beta        0.7;\n    densityFromPressure yes;/"
   for c in "$@"; do
     H=0.06 tol="--tol 0.1"
     [ "$c" = B ] && H=0.10 tol=""
@@ -209,7 +218,7 @@ cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's
       "sed -i 's/(12 5 \$depth)/(12 2.5 \$depth)/' $f" "sed -i 's/ 2.5) (/ 2.4) (/g' system/controlDict" \
       "perl -0pi -e 's/(geometry\n\{\n)(.*?)(    cylinder[^\n]*\n    \{.*?\n    \}\n)/\$1\$3\$2/s' $f" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
-      "sed -i 's/^    cflNumber  *0.2;/    cflNumber   $cfl;/; $w' constant/sphProperties" || continue
+      "setCfl $cfl" "setWalls $wall" || continue
     check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --factor 2 --json ../metrics.json $tol
   done
 }
@@ -219,13 +228,8 @@ breakwaterCases() {  # DX [CFL [WALL]]: the paper's §5 basin with and without t
   # (densityFromPressure yes: the column beside the side walls free, docs/departures.md) join
   # the label when given
   local dx=$1 label=dx$1 ops=()
-  if [ -n "${2:-}" ]; then
-    label=$label-cfl$2 ops=("sed -i 's/^    cflNumber  *0.2;/    cflNumber   $2;/' constant/sphProperties")
-  fi
-  if [ "${3:-}" = dfp ]; then
-    label=$label-dfp
-    ops+=("sed -i 's/^    beta  *0.7;/    beta        0.7;\n    densityFromPressure yes;/' constant/sphProperties")
-  fi
+  [ -z "${2:-}" ] || label=$label-cfl$2 ops=("setCfl $2")
+  [ "${3:-}" != dfp ] || label=$label-dfp ops+=("setWalls dfp")
   run verticalBreakwater3D-without "$label" verticalBreakwater3D "setKey system/setupDict dx $dx" \
     "setKey system/controlDict endTime 19" "sed -i '/^    breakwater /,/^    }/d' system/setupDict" \
     "sed -i '/^    breakwater\$/,/^    }/d' system/controlDict" "${ops[@]}" &&
