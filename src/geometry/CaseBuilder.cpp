@@ -22,7 +22,7 @@ struct EntryState {
   std::string name, role;
   std::unique_ptr<Shape> shape;
   ParticleType type = ParticleType::fluid;
-  double volumeFactor = 1;                                  // boundary volume in dx^dim
+  double volumeFactor = 1;                                  // particle volume in dx^dim
   double level = std::numeric_limits<double>::quiet_NaN();  // fluid: `level` (free surface)
   bool solid = false;  // boundary layers inside the shape: fluid is never inside it
 };
@@ -98,7 +98,7 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
              : s.role == "wall"   ? ParticleType::wall
              : s.role == "paddle" ? ParticleType::paddle
                                   : ParticleType::structure;
-    s.volumeFactor = s.role == "fluid" ? 1.0 : s.shape->boundaryVolumeFactor();
+    s.volumeFactor = s.role == "fluid" ? s.shape->fluidVolumeFactor() : s.shape->boundaryVolumeFactor();
     const Shape& shape = *s.shape;
     const int entry = static_cast<int>(e);
     if (s.role == "cut") {

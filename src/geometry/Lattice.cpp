@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_set>
 
 namespace sph {
@@ -10,11 +11,6 @@ namespace {
 // Number of lattice points start + i·dx within [lo, hi] (tolerant to round-off).
 long countAlong(double start, double hi, double dx) {
   return static_cast<long>(std::floor((hi - start) / dx + 1e-9)) + 1;
-}
-
-// Lattice points start + i·dx strictly below hi (a point on the face belongs to the next box).
-long countBelow(double start, double hi, double dx) {
-  return static_cast<long>(std::ceil((hi - start) / dx - 1e-9));
 }
 
 struct Key {
@@ -29,20 +25,15 @@ struct KeyHash {
 }  // namespace
 
 std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension) {
-  std::vector<Vec3> pts;
-  // Centres dx/2 + i·dx inside the box (strictly): each stands for a cell of side dx, so a box
-  // whose side is a whole number of dx holds exactly its volume.
-  const long nx = countBelow(min.x() + dx / 2, max.x(), dx);
-  const long nz = countBelow(min.z() + dx / 2, max.z(), dx);
-  const long ny = dimension == 3 ? countBelow(min.y() + dx / 2, max.y(), dx) : 1;
-  if (nx <= 0 || ny <= 0 || nz <= 0) return pts;
-  pts.reserve(static_cast<std::size_t>(nx * ny * nz));
-  for (long k = 0; k < nz; ++k)
-    for (long j = 0; j < ny; ++j)
-      for (long i = 0; i < nx; ++i)
-        pts.emplace_back(min.x() + dx / 2 + i * dx, dimension == 3 ? min.y() + dx / 2 + j * dx : 0.0,
-                         min.z() + dx / 2 + k * dx);
-  return pts;
+  return fitBoxLattice(min, max, dx, dimension, std::numeric_limits<int>::max());
+}
+
+double fillBoxVolumeFactor(const Vec3& min, const Vec3& max, double dx, int dimension) {
+  const std::array<long, 3> n = fitBoxCounts(min, max, dx, dimension);
+  double f = 1;
+  for (int a = 0; a < 3; ++a)
+    if (dimension == 3 || a != 1) f *= (max[a] - min[a]) / (double(n[std::size_t(a)]) * dx);
+  return f;
 }
 
 std::array<long, 3> fitBoxCounts(const Vec3& min, const Vec3& max, double dx, int dimension) {

@@ -8,8 +8,16 @@
 
 namespace sph {
 
-// Points min + dx/2 + i·dx inside [min, max] (2D: the x–z plane, y = 0).
+// A fluid box's points (2D: the x–z plane, y = 0): fitted to the box as fitBoxLattice (per
+// axis n = max(1, round(side / dx)) points at the spacing side / n, half a spacing inside every
+// face), all of them. So the box holds its volume exactly and its particles are about dx from
+// the walls laid on its faces whatever its size. Laid at dx from the lower corner, a 0.585 m
+// side at dx 0.03125 put the last column 0.72 dx from the side wall, and fluid went through the
+// wall beside the paddle within 1 s; a 0.5 m depth at dx 0.04 was 0.48 m.
 std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension);
+// The volume of one of fillBoxLattice's cells in dx^dimension (1 where dx divides every side):
+// the particles' mass factor.
+double fillBoxVolumeFactor(const Vec3& min, const Vec3& max, double dx, int dimension);
 
 // A solid box's own lattice: per axis n = max(1, round(side / dx)) points at the spacing
 // side / n, half a spacing inside both faces, so whatever the box's size the fluid lattice

@@ -35,6 +35,8 @@ class Shape {
   // so that layers closer than dx carry proportionally less mass (V = m / rho stays the
   // volume each particle stands for).
   virtual double boundaryVolumeFactor() const { return 1.0; }
+  // Volume of one fluid particle in dx^dim (a box's fitted lattice, Lattice.hpp; else 1).
+  virtual double fluidVolumeFactor() const { return 1.0; }
   // Bounding box (min, max) of the shape's inside.
   virtual std::pair<Vec3, Vec3> bounds() const = 0;
 

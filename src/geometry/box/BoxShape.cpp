@@ -37,6 +37,9 @@ BoxShape::BoxShape(const Dictionary& d, const LatticeContext& ctx) : ctx_(ctx) {
   }
   if (ctx.dimension == 2) min_.y() = max_.y() = 0;
   ctx_.wallLayout = readLayout(d, ctx.wallLayout);
+  fluidMax_ = max_;
+  if (d.found("level") && d.getScalar("level") > min_.z())
+    fluidMax_.z() = std::min(max_.z(), d.getScalar("level"));
 }
 
 bool BoxShape::inside(const Vec3& p) const {
@@ -48,7 +51,11 @@ bool BoxShape::inside(const Vec3& p) const {
 }
 
 std::vector<Vec3> BoxShape::fluidPoints() const {
-  return fillBoxLattice(min_, max_, ctx_.dx, ctx_.dimension);
+  return fillBoxLattice(min_, fluidMax_, ctx_.dx, ctx_.dimension);
+}
+
+double BoxShape::fluidVolumeFactor() const {
+  return fillBoxVolumeFactor(min_, fluidMax_, ctx_.dx, ctx_.dimension);
 }
 
 std::vector<Vec3> BoxShape::containerWallPoints() const {

@@ -13,10 +13,12 @@ class BoxShape : public Shape {
   std::vector<Vec3> containerWallPoints() const override;
   std::vector<Vec3> solidBodyPoints() const override;
   double boundaryVolumeFactor() const override { return ctx_.wallLayout.layerSpacing; }
+  double fluidVolumeFactor() const override;
   std::pair<Vec3, Vec3> bounds() const override { return {min_, max_}; }
 
  private:
   Vec3 min_, max_;
+  Vec3 fluidMax_;  // max_, its z lowered to a fluid entry's `level` below it (fitted to that)
   LatticeContext ctx_;
 };
 

@@ -51,13 +51,53 @@ TEST(Lattice, FluidBoxCountAndMassMatchVolume2D) {
   }
 }
 
-TEST(Lattice, FluidBoxCountMatchesVolume3DNonMultiple) {
-  const double dx = 0.03;  // 0.5/0.03 is not an integer: count within one layer of particles
-  auto pts = fillBoxLattice({0, 0, 0}, {0.5, 0.4, 0.3}, dx, 3);
-  const double V = 0.5 * 0.4 * 0.3;
-  // Centres dx/2 + i·dx inside the box: 17 along x (0.495 < 0.5), 13 along y, 10 along z.
-  EXPECT_EQ(pts.size(), 17u * 13u * 10u);
-  EXPECT_LT(std::abs(pts.size() * dx * dx * dx - V), V * 3 * dx / 0.3);
+// A side that is not a whole number of dx: the lattice is fitted to the box (half a spacing
+// inside every face) and its cells hold the box's volume exactly.
+TEST(Lattice, FluidBoxFittedToANonMultipleBox3D) {
+  const double dx = 0.03;  // 0.5/0.03 = 16.7, 0.4/0.03 = 13.3, 0.3/0.03 = 10
+  const Vec3 lo{0, 0, 0}, hi{0.5, 0.4, 0.3};
+  auto pts = fillBoxLattice(lo, hi, dx, 3);
+  ASSERT_EQ(pts.size(), 17u * 13u * 10u);
+  const double f = fillBoxVolumeFactor(lo, hi, dx, 3);
+  EXPECT_NEAR(pts.size() * f * dx * dx * dx, 0.5 * 0.4 * 0.3, 1e-12);
+  Vec3 mn = pts[0], mx = pts[0];
+  for (const auto& p : pts)
+    for (int a = 0; a < 3; ++a) mn[a] = std::min(mn[a], p[a]), mx[a] = std::max(mx[a], p[a]);
+  const double step[3] = {0.5 / 17, 0.4 / 13, 0.03};
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(mn[a], step[a] / 2, 1e-12) << "axis " << a;
+    EXPECT_NEAR(hi[a] - mx[a], step[a] / 2, 1e-12) << "axis " << a;
+  }
+  EXPECT_DOUBLE_EQ(fillBoxVolumeFactor(lo, {0.51, 0.39, 0.3}, dx, 3), 1.0);  // whole numbers of dx
+}
+
+// The breakwater basin's miniature (0.585 m wide at dx 0.03125: 18.72 dx): the fluid stands
+// dx from both side walls, not 0.72 dx from one, and its mass is the box's volume times rho0;
+// a level below the box's top is where the fitted lattice ends.
+TEST(CaseBuilder, FluidBoxAgainstWallsOfANonMultipleWidth) {
+  const std::string setup = R"(
+dimension 3; dx 0.03125;
+geometry
+{
+    basin { type box; role wall;  min (0 0 0); max (0.5 0.585 0.5); open (zMax); }
+    water { type box; role fluid; min (0 0 0); max (0.5 0.585 0.4); level 0.25; }
+}
+)";
+  CaseBuildResult r = build(setup);
+  const ParticleStore& ps = r.particles;
+  double mass = 0, yMax = -1, zMax = -1, wallY = 1e9;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.type[i] == 0) {
+      mass += ps.mass[i];
+      yMax = std::max(yMax, ps.y[i]);
+      zMax = std::max(zMax, ps.z[i]);
+    } else if (ps.y[i] > 0.585 && ps.x[i] > 0.1 && ps.x[i] < 0.4 && ps.z[i] > 0.05) {  // the side wall
+      wallY = std::min(wallY, ps.y[i]);
+    }
+  }
+  EXPECT_NEAR(mass, 1000 * 0.5 * 0.585 * 0.25, 1e-6 * mass);
+  EXPECT_NEAR(wallY - yMax, 0.03125 / 2 + 0.585 / 19 / 2, 1e-12);  // about dx (was 0.72 dx)
+  EXPECT_NEAR(zMax, 0.25 - 0.03125 / 2, 1e-12);
 }
 
 TEST(Lattice, WallLayersCountAndSpacing2D) {
