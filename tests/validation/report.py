@@ -71,7 +71,10 @@ CASES = {
         title="Waves on a vertical cylinder (paper §6; case A H = 6 cm, B H = 10 cm)",
         against="MacCamy & Fuchs (1954), linear diffraction (case B: the excess over it; the paper: 12 % and 15 %)",
         error=("forceError", "force amplitude / MacCamy-Fuchs - 1", 1),
-        columns=[("forceError", "force", "{:+.1%}"), ("momentError", "moment", "{:+.1%}")]),
+        columns=[("forceError", "force", "{:+.1%}"), ("momentError", "moment", "{:+.1%}"),
+                 ("incidentHeightRatio", "H at x = 4 m / H", "{:.3f}"),
+                 ("forceErrorIncident", "force (arriving H)", "{:+.1%}"),
+                 ("momentErrorIncident", "moment (arriving H)", "{:+.1%}")]),
     "verticalCylinder3D-half": dict(
         title="The cylinder on the basin's half (symmetry plane through its axis; loads doubled)",
         against="MacCamy & Fuchs (1954), linear diffraction; also against it for the height arriving at x = 4 m",
@@ -85,7 +88,10 @@ CASES = {
         against="the same basin without the breakwater (Lara et al.'s data are not public)",
         error=(None, "", 1),
         columns=[("reflectionRatioWG4", "H ratio at WG4 (reflection)", "{:.3f}"),
-                 ("diffractionWG7", "H ratio at WG7 (diffraction)", "{:.3f}")]),
+                 ("diffractionWG7", "H ratio at WG7 (diffraction)", "{:.3f}"),
+                 ("reflectionKR", "K_R offshore", "{:.3f}"), ("reflectionKRWithout", "K_R without", "{:.3f}"),
+                 ("incidentHeight", "incident H / H", "{:.3f}")],
+        plots=["gauges.png"]),
     "verticalBreakwater3D-without": dict(
         title="The breakwater's basin without it (the contrast)", against="stability", error=(None, "", 1),
         columns=[]),
