@@ -7,7 +7,8 @@
 #   standard  a workstation evening: the tutorials' resolutions and one finer or coarser
 #   full      the paper's resolutions; long (days on 2 cores): see docs/validation.md
 # SPH_VALIDATION_ONLY=CASE,CASE (bin/validate --only) runs only those cases (names as in the
-# report: damBreak3D, regularWaves2D-models, ...); the report covers every run in $out.
+# report: damBreak3D, regularWaves2D-models, ...), or CASE/LABEL only that run; the report
+# covers every run in $out.
 
 threads="${SPH_VALIDATION_THREADS:-$(nproc)}"
 suiteFailed=0
@@ -51,7 +52,8 @@ stoppedEarly() {  # LOG: the solver stopped on a signal or was killed (neither f
 run() {
   local name=$1 label=$2 tut=$3 dir="$out/$1/$2"
   shift 3
-  if [ -n "${SPH_VALIDATION_ONLY:-}" ] && [[ ",$SPH_VALIDATION_ONLY," != *",$name,"* ]]; then
+  if [ -n "${SPH_VALIDATION_ONLY:-}" ] && [[ ",$SPH_VALIDATION_ONLY," != *",$name,"* ]] &&
+    [[ ",$SPH_VALIDATION_ONLY," != *",$name/$label,"* ]]; then
     return 1
   fi
   if [ -f "$dir/metrics.json" ]; then
@@ -186,15 +188,17 @@ metrics.save(sys.argv[1], heightErrorMaxAt12=t12["heightErrorMax"], heightErrorM
 P
 }
 
-cylinderCases() {  # DX CASE...: the paper's §6, A (H = 6 cm; force and moment within 10 %) and B (10 cm)
-  local dx=$1 c H tol
-  shift
+cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and moment within 10 %) and
+  # B (10 cm), cflNumber CFL (the tutorial's 0.2 leaves the label as it was)
+  local dx=$1 cfl=$2 c H tol label
+  shift 2
   for c in "$@"; do
-    H=0.06 tol="--tol 0.1"
+    H=0.06 tol="--tol 0.1" label=case$c-dx$dx
     [ "$c" = B ] && H=0.10 tol=""
-    run verticalCylinder3D "case$c-dx$dx" verticalCylinder3D "setKey system/setupDict dx $dx" \
-      "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" ||
-      continue
+    [ "$cfl" = 0.2 ] || label=$label-cfl$cfl
+    run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
+      "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
+      "setCfl $cfl" || continue
     check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --json ../metrics.json $tol
   done
 }
@@ -202,9 +206,9 @@ cylinderCases() {  # DX CASE...: the paper's §6, A (H = 6 cm; force and moment 
 cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's cost: the basin's
   # half y <= 2.5 m, with a wall on the symmetry plane through the axis (the force and moment on
   # the half-cylinder doubled), cflNumber CFL; the gauges on the plane moved to y = 2.4 m. A DX
-  # that divides the depth 0.5 m and the half width 2.5 m (0.5/14, 0.05) keeps both exact: fluid
-  # boxes are filled at dx from their lower corner. WALL: paper (the modified DBC as the paper)
-  # or dfp (densityFromPressure yes). With the paper's walls the fluid column beside a vertical
+  # that divides the depth 0.5 m and the half width 2.5 m (0.5/14, 0.05) keeps the lattice
+  # square (fluid boxes are fitted to their sides, docs/geometry.md). WALL: paper (the
+  # modified DBC as the paper) or dfp (densityFromPressure yes). With the paper's walls the fluid column beside a vertical
   # wall is pinned (docs/departures.md), so the symmetry wall is not a symmetry plane; dfp frees it.
   # The cylinder comes first in setupDict, so that the wall keeps its particles inside it: else
   # the fluid leaks through the seam where the cylinder meets the symmetry wall
@@ -236,7 +240,8 @@ breakwaterCases() {  # DX [CFL [WALL]]: the paper's §5 basin with and without t
     check $PY "$checks/runSummary.py" . --stable --json ../metrics.json
   run verticalBreakwater3D "$label" verticalBreakwater3D "setKey system/setupDict dx $dx" \
     "setKey system/controlDict endTime 19" "${ops[@]}" || return 0
-  check $PY "$checks/breakwater.py" . "../../../verticalBreakwater3D-without/$label/case" --window 13 19 --json ../metrics.json
+  check $PY "$checks/breakwater.py" . "../../../verticalBreakwater3D-without/$label/case" --window 13 19 --json ../metrics.json \
+    --plot ../gauges.png
 }
 
 basin3D() {  # DX...: waveBasin3D, the waves' uniformity across the width at x = 6 m (<= 3 %)
@@ -297,10 +302,11 @@ suite() {
       sphericLadder 2 0.0367 0.0275 0.0183
       sphericLadder 6 0.0275
       basin3D 0.1 0.05
-      cylinderCases 0.05 A B
+      cylinderCases 0.05 0.2 A B
+      cylinderCases 0.05 0.4 A B
       cylinderHalf 0.05 0.4 dfp A
       cylinderHalf 0.05 0.4 paper A
-      breakwaterCases 0.03125 0.4 dfp
+      breakwaterCases 0.027778 0.4 dfp
       breakwaterCases 0.02
       stability sloshingTank2D sloshingTank2D 10 0.01
       stability sloshingTank2D sloshingTank2D 10 0.005
@@ -311,7 +317,7 @@ suite() {
         lobovskyLadder 0.002
         wavesLadder 20 0.006
         sphericLadder 2 0.0092
-        cylinderCases 0.025 A B
+        cylinderCases 0.025 0.2 A B
       fi
       ;;
   esac
