@@ -188,13 +188,20 @@ metrics.save(sys.argv[1], heightErrorMaxAt12=t12["heightErrorMax"], heightErrorM
 P
 }
 
+# cylinderCase A|B: the case's wave height H and cylinderForce.py's bound (A: 10 %; B: reported).
+cylinderCase() {
+  H=0.06 tol="--tol 0.1"
+  [ "$1" = B ] && H=0.10 tol=""
+  return 0
+}
+
 cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and moment within 10 %) and
   # B (10 cm), cflNumber CFL (the tutorial's 0.2 leaves the label as it was)
   local dx=$1 cfl=$2 c H tol label
   shift 2
   for c in "$@"; do
-    H=0.06 tol="--tol 0.1" label=case$c-dx$dx
-    [ "$c" = B ] && H=0.10 tol=""
+    cylinderCase "$c"
+    label=case$c-dx$dx
     [ "$cfl" = 0.2 ] || label=$label-cfl$cfl
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
@@ -208,15 +215,15 @@ cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's
   # the half-cylinder doubled), cflNumber CFL; the gauges on the plane moved to y = 2.4 m. A DX
   # that divides the depth 0.5 m and the half width 2.5 m (0.5/14, 0.05) keeps the lattice
   # square (fluid boxes are fitted to their sides, docs/geometry.md). WALL: paper (the
-  # modified DBC as the paper) or dfp (densityFromPressure yes). With the paper's walls the fluid column beside a vertical
-  # wall is pinned (docs/departures.md), so the symmetry wall is not a symmetry plane; dfp frees it.
+  # modified DBC as the paper) or dfp (densityFromPressure yes). With the paper's walls the
+  # fluid column beside a vertical wall is pinned (docs/departures.md), so the symmetry wall is
+  # not a symmetry plane; dfp frees it.
   # The cylinder comes first in setupDict, so that the wall keeps its particles inside it: else
   # the fluid leaks through the seam where the cylinder meets the symmetry wall
   local dx=$1 cfl=$2 wall=$3 c H tol f=system/setupDict
   shift 3
   for c in "$@"; do
-    H=0.06 tol="--tol 0.1"
-    [ "$c" = B ] && H=0.10 tol=""
+    cylinderCase "$c"
     run verticalCylinder3D-half "case$c-dx$dx-cfl$cfl-$wall" verticalCylinder3D "setKey $f dx $dx" \
       "sed -i 's/(12.1  5.1  1.5)/(12.1  2.6  1.5)/; s/(12 5 0.8)/(12 2.5 0.8)/; s/(0.2 5 0.8)/(0.2 2.5 0.8)/' $f" \
       "sed -i 's/(12 5 \$depth)/(12 2.5 \$depth)/' $f" "sed -i 's/ 2.5) (/ 2.4) (/g' system/controlDict" \
