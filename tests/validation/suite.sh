@@ -12,6 +12,22 @@
 
 threads="${SPH_VALIDATION_THREADS:-$(nproc)}"
 suiteFailed=0
+suiteRuns=""  # every CASE/LABEL of the level, for onlyUnknown
+
+# onlyUnknown: an --only CASE/LABEL that no run of the level has is an error, with the labels
+# the level has for that CASE.
+onlyUnknown() {
+  local o r labels bad=0
+  for o in ${SPH_VALIDATION_ONLY//,/ }; do
+    [[ "$o" == */* ]] || continue
+    [[ " $suiteRuns " == *" $o "* ]] && continue
+    labels=""
+    for r in $suiteRuns; do [ "${r%%/*}" = "${o%%/*}" ] && labels="$labels ${r#*/}"; done
+    echo "bin/validate: --only: the $level level has no run '$o'; labels of ${o%%/*}:${labels:- none}" >&2
+    bad=1
+  done
+  return $bad
+}
 
 # setModels VISCOSITY DIFFUSION CORRECTION TURBULENCE: the scheme of constant/sphProperties.
 setModels() {
@@ -52,6 +68,8 @@ stoppedEarly() {  # LOG: the solver stopped on a signal or was killed (neither f
 run() {
   local name=$1 label=$2 tut=$3 dir="$out/$1/$2"
   shift 3
+  suiteRuns="$suiteRuns $name/$label"
+  [ -z "${suiteDry:-}" ] || return 1
   if [ -n "${SPH_VALIDATION_ONLY:-}" ] && [[ ",$SPH_VALIDATION_ONLY," != *",$name,"* ]] &&
     [[ ",$SPH_VALIDATION_ONLY," != *",$name/$label,"* ]]; then
     return 1
@@ -276,10 +294,8 @@ stability() {
   check $PY "$checks/runSummary.py" . --every 4 --stable --json ../metrics.json
 }
 
-suite() {
+levelRuns() {  # LEVEL: the level's runs
   local level=$1
-  mkdir -p "$out"
-  export checks
   case $level in
     quick)  # bounds for these coarse resolutions (the issues' targets are for the finer ones)
       hydrostaticTol="--tol-bottom 0.03 --tol-rms 0.03 --tol-speed 0.02"
@@ -328,6 +344,17 @@ suite() {
       fi
       ;;
   esac
+}
+
+suite() {
+  local level=$1
+  if [[ "${SPH_VALIDATION_ONLY:-}" == */* ]]; then  # a dry pass names the level's runs first
+    suiteDry=1 levelRuns "$level"
+    onlyUnknown || return 1
+  fi
+  mkdir -p "$out"
+  export checks
+  levelRuns "$level"
   cd "$root" || exit 1
   $PY "$root/tests/validation/report.py" "$out" --level "$level"
   return $suiteFailed
