@@ -98,7 +98,9 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
              : s.role == "wall"   ? ParticleType::wall
              : s.role == "paddle" ? ParticleType::paddle
                                   : ParticleType::structure;
-    s.volumeFactor = s.role == "fluid" ? s.shape->fluidVolumeFactor() : s.shape->boundaryVolumeFactor();
+    if (s.role == "fluid" && d.found("level")) s.level = d.getScalar("level");
+    s.volumeFactor =
+        s.role == "fluid" ? s.shape->fluidVolumeFactor(s.level) : s.shape->boundaryVolumeFactor();
     const Shape& shape = *s.shape;
     const int entry = static_cast<int>(e);
     if (s.role == "cut") {
@@ -109,10 +111,8 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
     }
     std::vector<Vec3> pts;
     if (s.role == "fluid") {
-      if (d.found("level")) s.level = d.getScalar("level");
       // Fluid below the level, outside every earlier solid body, never on a boundary particle.
-      for (const auto& p : shape.fluidPoints()) {
-        if (p.z() >= s.level) continue;  // false when there is no level (NaN)
+      for (const auto& p : shape.fluidPoints(s.level)) {
         bool keep = true;
         for (const auto& o : entries)
           if (o.solid && o.shape->inside(p)) keep = false;

@@ -58,10 +58,10 @@ Vec3 ImplicitShape::gradient(const Vec3& p) const {
   return n > 0 ? Vec3(g / n) : g;
 }
 
-std::vector<Vec3> ImplicitShape::fluidPoints() const {
+std::vector<Vec3> ImplicitShape::fluidPoints(double level) const {
   std::vector<Vec3> pts;
   forLatticePoints(lo_, hi_, ctx_.dx, ctx_.dimension, 0.0, [&](const Vec3& p) {
-    if (inside(p)) pts.push_back(p);
+    if (inside(p) && !(p.z() >= level)) pts.push_back(p);  // NaN level: no cut
   });
   return pts;
 }

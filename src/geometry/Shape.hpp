@@ -25,8 +25,9 @@ class Shape {
   using Selector = Registry<Shape, const Dictionary&, const LatticeContext&>;
   virtual ~Shape() = default;
   virtual bool inside(const Vec3& p) const = 0;
-  // Fluid lattice points inside the shape.
-  virtual std::vector<Vec3> fluidPoints() const = 0;
+  // Fluid lattice points inside the shape and below `level` (a fluid entry's free surface;
+  // NaN: none). A box fits its lattice to the level (Lattice.hpp), other shapes cut at it.
+  virtual std::vector<Vec3> fluidPoints(double level) const = 0;
   // Walls around the shape with fluid inside it (a tank): layers outside its faces.
   virtual std::vector<Vec3> containerWallPoints() const = 0;
   // A solid body with fluid outside (a structure): layers inside its surface.
@@ -35,8 +36,8 @@ class Shape {
   // so that layers closer than dx carry proportionally less mass (V = m / rho stays the
   // volume each particle stands for).
   virtual double boundaryVolumeFactor() const { return 1.0; }
-  // Volume of one fluid particle in dx^dim (a box's fitted lattice, Lattice.hpp; else 1).
-  virtual double fluidVolumeFactor() const { return 1.0; }
+  // Volume of one fluid particle in dx^dim (a box's lattice fitted below `level`; else 1).
+  virtual double fluidVolumeFactor(double /*level*/) const { return 1.0; }
   // Bounding box (min, max) of the shape's inside.
   virtual std::pair<Vec3, Vec3> bounds() const = 0;
 

@@ -37,9 +37,12 @@ BoxShape::BoxShape(const Dictionary& d, const LatticeContext& ctx) : ctx_(ctx) {
   }
   if (ctx.dimension == 2) min_.y() = max_.y() = 0;
   ctx_.wallLayout = readLayout(d, ctx.wallLayout);
-  fluidMax_ = max_;
-  if (d.found("level") && d.getScalar("level") > min_.z())
-    fluidMax_.z() = std::min(max_.z(), d.getScalar("level"));
+}
+
+Vec3 BoxShape::fluidMax(double level) const {
+  Vec3 m = max_;
+  if (level > min_.z()) m.z() = std::min(max_.z(), level);  // false for NaN (no level)
+  return m;
 }
 
 bool BoxShape::inside(const Vec3& p) const {
@@ -50,12 +53,14 @@ bool BoxShape::inside(const Vec3& p) const {
   return true;
 }
 
-std::vector<Vec3> BoxShape::fluidPoints() const {
-  return fillBoxLattice(min_, fluidMax_, ctx_.dx, ctx_.dimension);
+std::vector<Vec3> BoxShape::fluidPoints(double level) const {
+  // Fitted to the box below the level; a level at or below the bottom leaves no fluid.
+  if (level <= min_.z()) return {};
+  return fillBoxLattice(min_, fluidMax(level), ctx_.dx, ctx_.dimension);
 }
 
-double BoxShape::fluidVolumeFactor() const {
-  return fillBoxVolumeFactor(min_, fluidMax_, ctx_.dx, ctx_.dimension);
+double BoxShape::fluidVolumeFactor(double level) const {
+  return fillBoxVolumeFactor(min_, fluidMax(level), ctx_.dx, ctx_.dimension);
 }
 
 std::vector<Vec3> BoxShape::containerWallPoints() const {
