@@ -49,6 +49,12 @@ setWindow() { sed -i "s/window          (10 20);/window          ($1 $2);/" syst
 # setCfl CFL: the tutorial's cflNumber 0.2 replaced. setWalls dfp: the modified DBC with
 # densityFromPressure yes (the column beside a vertical wall free, docs/departures.md); paper: as is.
 setCfl() { sed -i "s/^    cflNumber  *0.2;/    cflNumber   $1;/" constant/sphProperties; }
+# setViscosity laminar: the laminar term of Eq. 12 (nu of physicalProperties) instead of the
+# tutorial's artificial viscosity.
+setViscosity() {
+  [ "$1" = laminar ] || { echo "setViscosity: laminar, not '$1'" >&2; return 1; }
+  sed -i '/^viscosity/,/^}/{/alpha/d;s/^ *type .*/    type        laminar;/}' constant/sphProperties
+}
 setWalls() {
   case $1 in
     paper) ;;
@@ -214,16 +220,19 @@ cylinderCase() {
 }
 
 cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and moment within 10 %) and
-  # B (10 cm), cflNumber CFL (the tutorial's 0.2 leaves the label as it was)
-  local dx=$1 cfl=$2 c H tol label
+  # B (10 cm), cflNumber CFL (the tutorial's 0.2 leaves the label as it was). cylinderVisc=laminar
+  # before it: the paper's laminar viscosity (Eq. 12) instead of the tutorial's artificial one
+  local dx=$1 cfl=$2 c H tol label ops=()
   shift 2
+  [ "${cylinderVisc:-artificial}" = artificial ] || ops=("setViscosity $cylinderVisc")
   for c in "$@"; do
     cylinderCase "$c"
     label=case$c-dx$dx
     [ "$cfl" = 0.2 ] || label=$label-cfl$cfl
+    [ "${cylinderVisc:-artificial}" = artificial ] || label=$label-$cylinderVisc
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
-      "setCfl $cfl" || continue
+      "setCfl $cfl" "${ops[@]}" || continue
     check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --json ../metrics.json $tol
   done
 }
@@ -327,6 +336,7 @@ levelRuns() {  # LEVEL: the level's runs
       basin3D 0.1 0.05
       cylinderCases 0.05 0.2 A B
       cylinderCases 0.05 0.4 A B
+      cylinderVisc=laminar cylinderCases 0.05 0.4 A B
       cylinderHalf 0.05 0.4 dfp A
       cylinderHalf 0.05 0.4 paper A
       breakwaterCases 0.027778 0.4 dfp
