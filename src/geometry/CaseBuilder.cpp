@@ -22,9 +22,10 @@ struct EntryState {
   std::string name, role;
   std::unique_ptr<Shape> shape;
   ParticleType type = ParticleType::fluid;
-  double volumeFactor = 1;                                  // particle volume in dx^dim
   double level = std::numeric_limits<double>::quiet_NaN();  // fluid: `level` (free surface)
-  bool solid = false;  // boundary layers inside the shape: fluid is never inside it
+  bool solid = false;          // boundary layers inside the shape: fluid is never inside it
+  bool containerWall = false;  // a wall with fluid inside it: layers outside its faces
+  bool box = false;
 };
 
 std::filesystem::path caseDirOf(const Dictionary& setup) {
@@ -85,49 +86,70 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
   std::vector<EntryState> entries;
   std::vector<int> groupEntry;  // the entry of each group
   const std::vector<std::string> names = geometry.keys();
-  for (std::size_t e = 0; e < names.size(); ++e) {
-    const Dictionary& d = geometry.subDict(names[e]);
+  for (const auto& name : names) {  // every entry's shape first: fluid is fitted to later bodies too
+    const Dictionary& d = geometry.subDict(name);
     EntryState s;
-    s.name = names[e];
+    s.name = name;
     s.role = d.getChoice("role", roles);
     s.shape = Shape::create(d, ctx);
-    const bool containerWall =
+    s.box = d.getWord("type") == "box";
+    s.containerWall =
         s.role == "wall" && d.getChoiceOr("wallSide", {"outside", "inside"}, "outside") == "outside";
-    s.solid = s.role == "structure" || s.role == "paddle" || (s.role == "wall" && !containerWall);
+    s.solid = s.role == "structure" || s.role == "paddle" || (s.role == "wall" && !s.containerWall);
     s.type = s.role == "fluid"    ? ParticleType::fluid
              : s.role == "wall"   ? ParticleType::wall
              : s.role == "paddle" ? ParticleType::paddle
                                   : ParticleType::structure;
     if (s.role == "fluid" && d.found("level")) s.level = d.getScalar("level");
-    s.volumeFactor =
-        s.role == "fluid" ? s.shape->fluidVolumeFactor(s.level) : s.shape->boundaryVolumeFactor();
+    entries.push_back(std::move(s));
+  }
+  for (std::size_t e = 0; e < names.size(); ++e) {
+    const Dictionary& d = geometry.subDict(names[e]);
+    EntryState& s = entries[e];
     const Shape& shape = *s.shape;
     const int entry = static_cast<int>(e);
     if (s.role == "cut") {
       set.removeInside([&](const PointSet::Item& it) { return shape.inside(it.p); });
       groupEntry.push_back(entry);
-      entries.push_back(std::move(s));
       continue;
     }
     std::vector<Vec3> pts;
+    std::vector<double> volume;
     if (s.role == "fluid") {
+      // Fitted to the faces of the solid boxes inside it, as to its own sides (Lattice.hpp).
+      FluidFit fit;
+      fit.level = s.level;
+      const auto [lo, hi] = shape.bounds();
+      for (const auto& o : entries) {
+        if (!o.solid || !o.box) continue;
+        const auto [olo, ohi] = o.shape->bounds();
+        bool overlap = true;
+        for (int a = 0; a < 3; ++a)
+          if (!(ctx.dimension == 2 && a == 1) && (olo[a] >= hi[a] || ohi[a] <= lo[a])) overlap = false;
+        if (!overlap) continue;
+        for (int a = 0; a < 3; ++a)
+          fit.planes[std::size_t(a)].insert(fit.planes[std::size_t(a)].end(), {olo[a], ohi[a]});
+      }
       // Fluid below the level, outside every earlier solid body, never on a boundary particle.
-      for (const auto& p : shape.fluidPoints(s.level)) {
+      const FittedPoints fp = shape.fluidPoints(fit);
+      for (std::size_t i = 0; i < fp.points.size(); ++i) {
+        const Vec3& p = fp.points[i];
         bool keep = true;
-        for (const auto& o : entries)
-          if (o.solid && o.shape->inside(p)) keep = false;
+        for (std::size_t q = 0; q < e; ++q)
+          if (entries[q].solid && entries[q].shape->inside(p)) keep = false;
         if (keep && set.hasNear(p, 0.5 * dx * (1 - 1e-9), [&](const PointSet::Item& it) {
               return entries[static_cast<std::size_t>(it.entry)].type != ParticleType::fluid;
             }))
           keep = false;
-        if (keep) pts.push_back(p);
+        if (keep) pts.push_back(p), volume.push_back(fp.volume[i]);
       }
     } else {
-      pts = containerWall ? shape.containerWallPoints() : shape.solidBodyPoints();
+      pts = s.containerWall ? shape.containerWallPoints() : shape.solidBodyPoints();
+      volume.assign(pts.size(), shape.boundaryVolumeFactor());
     }
     if (pts.empty())
       d.error("role", "the entry '" + names[e] + "' makes no particles at dx = " + std::to_string(dx));
-    if (s.solid && d.getWord("type") == "box") {
+    if (s.solid && s.box) {
       // A solid box thinner than its boundary layers leaves the fluid beside it short of support
       // (a one-column paddle: docs/geometry.md).
       const auto [lo, hi] = shape.bounds();
@@ -155,8 +177,7 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
     }
     const int firstGroup = static_cast<int>(groupEntry.size());
     for (int k = 0; k < nPlates; ++k) groupEntry.push_back(entry);
-    for (std::size_t i = 0; i < pts.size(); ++i) set.add(pts[i], entry, firstGroup + plate[i]);
-    entries.push_back(std::move(s));
+    for (std::size_t i = 0; i < pts.size(); ++i) set.add(pts[i], entry, firstGroup + plate[i], volume[i]);
   }
 
   // Fluid too close to a boundary particle (a box side that is not a whole number of dx, a
@@ -231,7 +252,7 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
                              : tops.levelAbove(it.p, s.type == ParticleType::fluid ? 0.0 : r.h * 2);
     const double rho = std::isnan(level) ? phys.rho0 : hydrostaticDensity(tait, level - it.p.z());
     const double p = tait.B() * (std::pow(rho / phys.rho0, tait.gamma) - 1);
-    ps.push_back(it.p.x(), it.p.y(), it.p.z(), 0, 0, 0, rho, p, mass * s.volumeFactor, nextId++, s.type,
+    ps.push_back(it.p.x(), it.p.y(), it.p.z(), 0, 0, 0, rho, p, mass * it.volume, nextId++, s.type,
                  static_cast<std::uint16_t>(it.group));
     r.groups[static_cast<std::size_t>(it.group)].count++;
   }

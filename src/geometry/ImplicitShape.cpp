@@ -58,12 +58,13 @@ Vec3 ImplicitShape::gradient(const Vec3& p) const {
   return n > 0 ? Vec3(g / n) : g;
 }
 
-std::vector<Vec3> ImplicitShape::fluidPoints(double level) const {
-  std::vector<Vec3> pts;
+FittedPoints ImplicitShape::fluidPoints(const FluidFit& fit) const {
+  FittedPoints f;
   forLatticePoints(lo_, hi_, ctx_.dx, ctx_.dimension, 0.0, [&](const Vec3& p) {
-    if (inside(p) && !(p.z() >= level)) pts.push_back(p);  // NaN level: no cut
+    if (inside(p) && !(p.z() >= fit.level)) f.points.push_back(p);  // NaN level: no cut
   });
-  return pts;
+  f.volume.assign(f.points.size(), 1.0);
+  return f;
 }
 
 namespace {

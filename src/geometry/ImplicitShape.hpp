@@ -38,7 +38,7 @@ class ImplicitShape : public Shape {
   }
 
   bool inside(const Vec3& p) const override;
-  std::vector<Vec3> fluidPoints(double level) const override;
+  FittedPoints fluidPoints(const FluidFit& fit) const override;
   std::vector<Vec3> containerWallPoints() const override { return offsetLayers(+1); }
   std::vector<Vec3> solidBodyPoints() const override { return offsetLayers(-1); }
   double boundaryVolumeFactor() const override { return ctx_.wallLayout.layerSpacing; }

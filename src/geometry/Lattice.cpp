@@ -28,11 +28,36 @@ std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, in
   return fitBoxLattice(min, max, dx, dimension, std::numeric_limits<int>::max());
 }
 
-double fillBoxVolumeFactor(const Vec3& min, const Vec3& max, double dx, int dimension) {
-  const std::array<long, 3> n = fitBoxCounts(min, max, dx, dimension);
-  double f = 1;
-  for (int a = 0; a < 3; ++a)
-    if (dimension == 3 || a != 1) f *= (max[a] - min[a]) / (double(n[std::size_t(a)]) * dx);
+FittedPoints fillBoxLatticeCut(const Vec3& min, const Vec3& max, double dx, int dimension,
+                               const std::array<std::vector<double>, 3>& planes) {
+  // Per axis the coordinates and spacings (in dx) of the pieces' points.
+  std::array<std::vector<std::pair<double, double>>, 3> along;
+  for (int a = 0; a < 3; ++a) {
+    if (dimension == 2 && a == 1) {
+      along[1] = {{0.0, 1.0}};
+      continue;
+    }
+    std::vector<double> b{min[a]};
+    for (double c : planes[std::size_t(a)])
+      if (c > min[a] + 1e-9 * dx && c < max[a] - 1e-9 * dx) b.push_back(c);
+    b.push_back(max[a]);
+    std::sort(b.begin(), b.end());
+    for (std::size_t k = 0; k + 1 < b.size(); ++k) {
+      const double len = b[k + 1] - b[k];
+      long n = std::lround(len / dx);
+      if (b.size() == 2) n = std::max(1L, n);  // a whole box: as fitBoxCounts
+      for (long i = 0; i < n; ++i)
+        along[std::size_t(a)].emplace_back(b[k] + (double(i) + 0.5) * (len / double(n)),
+                                           len / double(n) / dx);
+    }
+  }
+  FittedPoints f;
+  for (const auto& [z, fz] : along[2])
+    for (const auto& [y, fy] : along[1])
+      for (const auto& [x, fx] : along[0]) {
+        f.points.emplace_back(x, y, z);
+        f.volume.push_back(fx * fy * fz);
+      }
   return f;
 }
 

@@ -15,9 +15,19 @@ namespace sph {
 // side at dx 0.03125 put the last column 0.72 dx from the side wall, and fluid went through the
 // wall beside the paddle within 1 s; a 0.5 m depth at dx 0.04 was 0.48 m.
 std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension);
-// The volume of one of fillBoxLattice's cells in dx^dimension (1 where dx divides every side):
-// the particles' mass factor.
-double fillBoxVolumeFactor(const Vec3& min, const Vec3& max, double dx, int dimension);
+
+// Points with the volume of each one's cell, in dx^dimension (the particles' mass factor).
+struct FittedPoints {
+  std::vector<Vec3> points;
+  std::vector<double> volume;
+};
+// fillBoxLattice with the box also cut, per axis, at `planes` (the faces of solid boxes inside
+// it): each piece is fitted as a whole box is, and one under dx/2 long holds no points. So the
+// fluid stands about dx from those bodies' outer points (fitBoxLattice) as it does from the
+// walls; fitted to the basin alone, the breakwater's faces were 0.86-1.46 dx from the fluid.
+// Planes outside (min, max) are ignored; without planes the points are fillBoxLattice's.
+FittedPoints fillBoxLatticeCut(const Vec3& min, const Vec3& max, double dx, int dimension,
+                               const std::array<std::vector<double>, 3>& planes);
 
 // A solid box's own lattice: per axis n = max(1, round(side / dx)) points at the spacing
 // side / n, half a spacing inside both faces, so whatever the box's size the fluid lattice

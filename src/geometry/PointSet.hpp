@@ -19,17 +19,18 @@ class PointSet {
     int entry;
     int group;
     bool alive;
+    double volume;  // its cell in dx^dim: the particle's mass factor
   };
   std::vector<Item> items;
 
   // Adds a point, removing those closer than dx/2 (of earlier entries, or of this one where
   // two faces' layers meet).
-  void add(const Vec3& p, int entry, int group) {
+  void add(const Vec3& p, int entry, int group, double volume = 1.0) {
     forNear(p, [&](Item& it) {
       if ((it.p - p).norm() < 0.5 * dx_ * (1 - 1e-9)) it.alive = false;
     });
     cells_[key(cell(p.x()), cell(p.y()), cell(p.z()))].push_back(items.size());
-    items.push_back({p, entry, group, true});
+    items.push_back({p, entry, group, true, volume});
   }
   // Whether a live point that `sel` selects lies closer than r (<= dx) to p.
   template <class Sel>

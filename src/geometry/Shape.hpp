@@ -1,7 +1,9 @@
 #pragma once
 // Geometry entries of system/setupDict (run-time selected by `type`): a shape knows its
 // inside, its bounding box, and how to lay fluid and boundary particles.
+#include <array>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -20,14 +22,22 @@ struct LatticeContext {
   std::filesystem::path caseDir = ".";  // surfaces are read from caseDir/constant/geometry
 };
 
+// How a fluid entry's lattice is fitted: below its `level` (the free surface; NaN: none), and to
+// the faces of the solid boxes inside it (per axis, the planes' coordinates).
+struct FluidFit {
+  double level = std::numeric_limits<double>::quiet_NaN();
+  std::array<std::vector<double>, 3> planes;
+};
+
 class Shape {
  public:
   using Selector = Registry<Shape, const Dictionary&, const LatticeContext&>;
   virtual ~Shape() = default;
   virtual bool inside(const Vec3& p) const = 0;
-  // Fluid lattice points inside the shape and below `level` (a fluid entry's free surface;
-  // NaN: none). A box fits its lattice to the level (Lattice.hpp), other shapes cut at it.
-  virtual std::vector<Vec3> fluidPoints(double level) const = 0;
+  // Fluid lattice points inside the shape and below fit.level, with their cells. A box fits its
+  // lattice to the level and to fit.planes (Lattice.hpp: fillBoxLatticeCut); other shapes cut
+  // at the level, on the plain lattice (cells of dx^dim).
+  virtual FittedPoints fluidPoints(const FluidFit& fit) const = 0;
   // Walls around the shape with fluid inside it (a tank): layers outside its faces.
   virtual std::vector<Vec3> containerWallPoints() const = 0;
   // A solid body with fluid outside (a structure): layers inside its surface.
@@ -36,8 +46,6 @@ class Shape {
   // so that layers closer than dx carry proportionally less mass (V = m / rho stays the
   // volume each particle stands for).
   virtual double boundaryVolumeFactor() const { return 1.0; }
-  // Volume of one fluid particle in dx^dim (a box's lattice fitted below `level`; else 1).
-  virtual double fluidVolumeFactor(double /*level*/) const { return 1.0; }
   // Bounding box (min, max) of the shape's inside.
   virtual std::pair<Vec3, Vec3> bounds() const = 0;
 

@@ -53,14 +53,11 @@ bool BoxShape::inside(const Vec3& p) const {
   return true;
 }
 
-std::vector<Vec3> BoxShape::fluidPoints(double level) const {
-  // Fitted to the box below the level; a level at or below the bottom leaves no fluid.
-  if (level <= min_.z()) return {};
-  return fillBoxLattice(min_, fluidMax(level), ctx_.dx, ctx_.dimension);
-}
-
-double BoxShape::fluidVolumeFactor(double level) const {
-  return fillBoxVolumeFactor(min_, fluidMax(level), ctx_.dx, ctx_.dimension);
+FittedPoints BoxShape::fluidPoints(const FluidFit& fit) const {
+  // Fitted to the box below the level and to the planes; a level at or below the bottom leaves
+  // no fluid.
+  if (fit.level <= min_.z()) return {};
+  return fillBoxLatticeCut(min_, fluidMax(fit.level), ctx_.dx, ctx_.dimension, fit.planes);
 }
 
 std::vector<Vec3> BoxShape::containerWallPoints() const {

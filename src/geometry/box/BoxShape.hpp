@@ -9,11 +9,10 @@ class BoxShape : public Shape {
  public:
   BoxShape(const Dictionary& d, const LatticeContext& ctx);
   bool inside(const Vec3& p) const override;
-  std::vector<Vec3> fluidPoints(double level) const override;
+  FittedPoints fluidPoints(const FluidFit& fit) const override;
   std::vector<Vec3> containerWallPoints() const override;
   std::vector<Vec3> solidBodyPoints() const override;
   double boundaryVolumeFactor() const override { return ctx_.wallLayout.layerSpacing; }
-  double fluidVolumeFactor(double level) const override;
   std::pair<Vec3, Vec3> bounds() const override { return {min_, max_}; }
 
  private:

@@ -92,7 +92,7 @@ double SurfaceShape::distanceAndGradient(const Vec3& p, Vec3& g) const {
   return in ? -r : r;
 }
 
-std::vector<Vec3> SurfaceShape::fluidPoints(double level) const {
+FittedPoints SurfaceShape::fluidPoints(const FluidFit& fit) const {
   // Column by column: the crossings of each lattice line along z give its inside intervals
   // (paired from the top, as inside() counts the crossings above a point).
   std::vector<Vec3> pts;
@@ -113,11 +113,11 @@ std::vector<Vec3> SurfaceShape::fluidPoints(double level) const {
                    k1 = static_cast<long>(std::floor(zb / dx - 0.5));
         for (long k = k0; k <= k1; ++k) {
           const double z = (k + 0.5) * dx;
-          if (z > za && z < zb && !(z >= level)) pts.emplace_back(x, y, z);  // NaN level: no cut
+          if (z > za && z < zb && !(z >= fit.level)) pts.emplace_back(x, y, z);  // NaN level: no cut
         }
       }
     }
-  return pts;
+  return {pts, std::vector<double>(pts.size(), 1.0)};
 }
 
 }  // namespace sph

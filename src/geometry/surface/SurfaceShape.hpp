@@ -19,7 +19,7 @@ class SurfaceShape : public ImplicitShape {
   Vec3 gradient(const Vec3& p) const override;
   double distanceAndGradient(const Vec3& p, Vec3& g) const override;
   bool inside(const Vec3& p) const override { return surface_->inside(p); }
-  std::vector<Vec3> fluidPoints(double level) const override;
+  FittedPoints fluidPoints(const FluidFit& fit) const override;
   std::size_t triangles() const { return surface_->size(); }
 
  private:

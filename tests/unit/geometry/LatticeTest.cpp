@@ -58,8 +58,14 @@ TEST(Lattice, FluidBoxFittedToANonMultipleBox3D) {
   const Vec3 lo{0, 0, 0}, hi{0.5, 0.4, 0.3};
   auto pts = fillBoxLattice(lo, hi, dx, 3);
   ASSERT_EQ(pts.size(), 17u * 13u * 10u);
-  const double f = fillBoxVolumeFactor(lo, hi, dx, 3);
-  EXPECT_NEAR(pts.size() * f * dx * dx * dx, 0.5 * 0.4 * 0.3, 1e-12);
+  const FittedPoints cut = fillBoxLatticeCut(lo, hi, dx, 3, {});
+  ASSERT_EQ(cut.points.size(), pts.size());
+  double v = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_TRUE(cut.points[i] == pts[i]);  // without planes: fillBoxLattice's points
+    v += cut.volume[i] * dx * dx * dx;
+  }
+  EXPECT_NEAR(v, 0.5 * 0.4 * 0.3, 1e-12);
   Vec3 mn = pts[0], mx = pts[0];
   for (const auto& p : pts)
     for (int a = 0; a < 3; ++a) mn[a] = std::min(mn[a], p[a]), mx[a] = std::max(mx[a], p[a]);
@@ -68,7 +74,37 @@ TEST(Lattice, FluidBoxFittedToANonMultipleBox3D) {
     EXPECT_NEAR(mn[a], step[a] / 2, 1e-12) << "axis " << a;
     EXPECT_NEAR(hi[a] - mx[a], step[a] / 2, 1e-12) << "axis " << a;
   }
-  EXPECT_DOUBLE_EQ(fillBoxVolumeFactor(lo, {0.51, 0.39, 0.3}, dx, 3), 1.0);  // whole numbers of dx
+  for (double f : fillBoxLatticeCut(lo, {0.51, 0.39, 0.3}, dx, 3, {}).volume)  // whole numbers of dx
+    EXPECT_NEAR(f, 1.0, 1e-12);
+}
+
+// Cut at planes inside it, each piece of the box is fitted on its own: half a piece's spacing
+// from each plane, the cells summing to the box's volume; a piece under dx/2 holds no points
+// and planes outside the box change nothing.
+TEST(Lattice, FluidBoxCutAtPlanesInsideIt2D) {
+  const double dx = 0.1;
+  const Vec3 lo{0, 0, 0}, hi{1, 0, 0.5};
+  const FittedPoints f = fillBoxLatticeCut(lo, hi, dx, 2, {{{0.33, 0.36, 1.7, -2}, {0.5}, {0.2}}});
+  // x pieces 0.33 (3 points 0.11 apart), 0.03 (none), 0.64 (6, 0.64/6); z 0.2 (2) and 0.3 (3);
+  // 2D ignores y
+  std::vector<double> xs, zs;
+  double v = 0;
+  for (std::size_t i = 0; i < f.points.size(); ++i) {
+    xs.push_back(f.points[i].x()), zs.push_back(f.points[i].z());
+    EXPECT_EQ(f.points[i].y(), 0.0);
+    v += f.volume[i] * dx * dx;
+  }
+  std::sort(xs.begin(), xs.end()), xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  std::sort(zs.begin(), zs.end()), zs.erase(std::unique(zs.begin(), zs.end()), zs.end());
+  ASSERT_EQ(xs.size(), 9u);
+  EXPECT_NEAR(xs[0], 0.055, 1e-12);
+  EXPECT_NEAR(xs[2], 0.33 - 0.055, 1e-12);
+  EXPECT_NEAR(xs[3], 0.36 + 0.64 / 12, 1e-12);  // the 0.03 piece between the planes holds none
+  EXPECT_NEAR(xs[8], 1 - 0.64 / 12, 1e-12);
+  ASSERT_EQ(zs.size(), 5u);
+  EXPECT_NEAR(zs[1], 0.15, 1e-12);
+  EXPECT_NEAR(zs[2], 0.25, 1e-12);
+  EXPECT_NEAR(v, 1.0 * 0.5 - 0.03 * 0.5, 1e-12);
 }
 
 // The breakwater basin's miniature (0.585 m wide at dx 0.03125: 18.72 dx): the fluid stands
@@ -98,6 +134,41 @@ geometry
   EXPECT_NEAR(mass, 1000 * 0.5 * 0.585 * 0.25, 1e-6 * mass);
   EXPECT_NEAR(wallY - yMax, 0.03125 / 2 + 0.585 / 19 / 2, 1e-12);  // about dx (was 0.72 dx)
   EXPECT_NEAR(zMax, 0.25 - 0.03125 / 2, 1e-12);
+}
+
+// The breakwater's miniature: a solid box inside the fluid box at faces that are not whole
+// numbers of dx from the basin's. The fluid is fitted to its faces too, so it stands half a
+// fluid spacing plus half a body spacing from the body's outer particles (0.86-1.46 dx fitted
+// to the basin alone), and its mass is rho0 times the water's volume.
+TEST(CaseBuilder, FluidFittedToASolidBoxInsideIt) {
+  const std::string setup = R"(
+dimension 3; dx 0.03125;
+geometry
+{
+    basin      { type box; role wall;      min (0 0 0);   max (1 0.585 0.5); open (zMax); }
+    breakwater { type box; role structure; min (0.5 0 0); max (0.74 0.3 0.5); }
+    water      { type box; role fluid;     min (0 0 0);   max (1 0.585 0.25); }
+}
+)";
+  CaseBuildResult r = build(setup);
+  const ParticleStore& ps = r.particles;
+  double mass = 0, seaward = -1, lee = 9, head = 9, bodyX0 = 9, bodyX1 = -1, bodyY1 = -1;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double x = ps.x[i], y = ps.y[i];
+    if (ps.type[i] == static_cast<std::uint8_t>(ParticleType::structure)) {
+      bodyX0 = std::min(bodyX0, x), bodyX1 = std::max(bodyX1, x), bodyY1 = std::max(bodyY1, y);
+    } else if (ps.type[i] == 0) {
+      mass += ps.mass[i];
+      if (y < 0.28 && x < 0.5) seaward = std::max(seaward, x);
+      if (y < 0.28 && x > 0.74) lee = std::min(lee, x);
+      if (x > 0.52 && x < 0.72) head = std::min(head, y);
+    }
+  }
+  EXPECT_NEAR(mass, 1000 * (1 * 0.585 - 0.24 * 0.3) * 0.25, 1e-9 * mass);
+  // body spacings 0.24/8 and 0.3/10; fluid pieces 0.5/16, 0.26/8 along x and 0.285/9 along y
+  EXPECT_NEAR(bodyX0 - seaward, (0.03 + 0.03125) / 2, 1e-12);
+  EXPECT_NEAR(lee - bodyX1, (0.03 + 0.0325) / 2, 1e-12);
+  EXPECT_NEAR(head - bodyY1, (0.03 + 0.285 / 9) / 2, 1e-12);
 }
 
 TEST(Lattice, WallLayersCountAndSpacing2D) {
