@@ -49,11 +49,15 @@ setWindow() { sed -i "s/window          (10 20);/window          ($1 $2);/" syst
 # setCfl CFL: the tutorial's cflNumber 0.2 replaced. setWalls dfp: the modified DBC with
 # densityFromPressure yes (the column beside a vertical wall free, docs/departures.md); paper: as is.
 setCfl() { sed -i "s/^    cflNumber  *0.2;/    cflNumber   $1;/" constant/sphProperties; }
-# setViscosity laminar: the laminar term of Eq. 12 (nu of physicalProperties) instead of the
-# tutorial's artificial viscosity.
+# setViscosity laminar|artificial: the laminar term of Eq. 12 (nu of physicalProperties), or
+# Monaghan's artificial viscosity with alpha 0.01, in place of the tutorial's.
 setViscosity() {
-  [ "$1" = laminar ] || { echo "setViscosity: laminar, not '$1'" >&2; return 1; }
-  sed -i '/^viscosity/,/^}/{/alpha/d;s/^ *type .*/    type        laminar;/}' constant/sphProperties
+  local f=constant/sphProperties
+  case $1 in
+    laminar) sed -i '/^viscosity/,/^}/{/^ *alpha /d;s/^\( *type  *\)[a-z]*;/\1laminar;/}' $f ;;
+    artificial) sed -i '/^viscosity/,/^}/{/^ *alpha /d;s/^\( *type  *\)[a-z]*;\(.*\)/\1artificial;\2\n    alpha       0.01;/}' $f ;;
+    *) echo "setViscosity: laminar or artificial, not '$1'" >&2; return 1 ;;
+  esac
 }
 setWalls() {
   case $1 in
@@ -220,16 +224,17 @@ cylinderCase() {
 }
 
 cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and moment within 10 %) and
-  # B (10 cm), cflNumber CFL (the tutorial's 0.2 leaves the label as it was). cylinderVisc=laminar
-  # before it: the paper's laminar viscosity (Eq. 12) instead of the tutorial's artificial one
+  # B (10 cm), cflNumber CFL (the tutorial's 0.2 leaves the label as it was). cylinderVisc=artificial
+  # before it: Monaghan's alpha 0.01 instead of the tutorial's laminar viscosity (the tutorial's
+  # until session 13, so the runs before then are the -artificial ones)
   local dx=$1 cfl=$2 c H tol label ops=()
   shift 2
-  [ "${cylinderVisc:-artificial}" = artificial ] || ops=("setViscosity $cylinderVisc")
+  [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
   for c in "$@"; do
     cylinderCase "$c"
     label=case$c-dx$dx
     [ "$cfl" = 0.2 ] || label=$label-cfl$cfl
-    [ "${cylinderVisc:-artificial}" = artificial ] || label=$label-$cylinderVisc
+    [ "${cylinderVisc:-laminar}" = laminar ] || label=$label-$cylinderVisc
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
       "setCfl $cfl" "${ops[@]}" || continue
@@ -246,7 +251,8 @@ cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's
   # fluid column beside a vertical wall is pinned (docs/departures.md), so the symmetry wall is
   # not a symmetry plane; dfp frees it.
   # The cylinder comes first in setupDict, so that the wall keeps its particles inside it: else
-  # the fluid leaks through the seam where the cylinder meets the symmetry wall
+  # the fluid leaks through the seam where the cylinder meets the symmetry wall. Artificial
+  # viscosity (alpha 0.01), as these runs were made (session 11)
   local dx=$1 cfl=$2 wall=$3 c H tol f=system/setupDict
   shift 3
   for c in "$@"; do
@@ -256,7 +262,7 @@ cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's
       "sed -i 's/(12 5 \$depth)/(12 2.5 \$depth)/' $f" "sed -i 's/ 2.5) (/ 2.4) (/g' system/controlDict" \
       "perl -0pi -e 's/(geometry\n\{\n)(.*?)(    cylinder[^\n]*\n    \{.*?\n    \}\n)/\$1\$3\$2/s' $f" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
-      "setCfl $cfl" "setWalls $wall" || continue
+      "setCfl $cfl" "setWalls $wall" "setViscosity artificial" || continue
     check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --factor 2 --json ../metrics.json $tol
   done
 }
@@ -334,9 +340,9 @@ levelRuns() {  # LEVEL: the level's runs
       sphericLadder 2 0.0367 0.0275 0.0183
       sphericLadder 6 0.0275
       basin3D 0.1 0.05
-      cylinderCases 0.05 0.2 A B
+      cylinderVisc=artificial cylinderCases 0.05 0.2 A B
+      cylinderVisc=artificial cylinderCases 0.05 0.4 A B
       cylinderCases 0.05 0.4 A B
-      cylinderVisc=laminar cylinderCases 0.05 0.4 A B
       cylinderHalf 0.05 0.4 dfp A
       cylinderHalf 0.05 0.4 paper A
       breakwaterCases 0.027778 0.4 dfp
