@@ -57,7 +57,7 @@ CASES = {
     "regularWaves2D-peer": dict(
         title="Regular waves, 2D flume, against interFoam's cost (issue 6: 557 s for 12 s on 2 processes, "
               "heights within 2 % at x = 2-6 m before reflections)", against="Stokes 2nd order",
-        error=("heightErrorMaxAt12", "worst H error at x = 2-6 m to 12 s", 1),
+        error=("heightErrorMaxAt12", "worst |H error| at x = 2-6 m to 12 s", 1),
         columns=[("wallAt12", "wall to t = 12 s [s]", "{:.0f}"), ("heightErrorMaxAt12", "worst H error 2-6 m to 12 s", "{:.1%}"),
                  ("heightErrorMean", "mean H error 2-8 m to end", "{:+.1%}"), ("heightErrorMax", "worst", "{:.1%}"),
                  ("rmsMisfit", "RMS / H", "{:.1%}"), ("decayPerWavelength", "decay per L", "{:.2%}"),
@@ -70,7 +70,7 @@ CASES = {
     "verticalCylinder3D": dict(
         title="Waves on a vertical cylinder (paper §6; case A H = 6 cm, B H = 10 cm)",
         against="MacCamy & Fuchs (1954), linear diffraction (case B: the excess over it; the paper: 12 % and 15 %)",
-        error=("forceError", "force amplitude / MacCamy-Fuchs - 1", 1),
+        error=("forceError", "|force amplitude / MacCamy-Fuchs - 1|", 1),
         columns=[("forceError", "force", "{:+.1%}"), ("momentError", "moment", "{:+.1%}"),
                  ("incidentHeightRatio", "H at x = 4 m / H", "{:.3f}"),
                  ("forceErrorIncident", "force (arriving H)", "{:+.1%}"),
@@ -78,7 +78,7 @@ CASES = {
     "verticalCylinder3D-half": dict(
         title="The cylinder on the basin's half (symmetry plane through its axis; loads doubled)",
         against="MacCamy & Fuchs (1954), linear diffraction; also against it for the height arriving at x = 4 m",
-        error=("forceError", "force amplitude / MacCamy-Fuchs - 1", 1),
+        error=("forceError", "|force amplitude / MacCamy-Fuchs - 1|", 1),
         columns=[("forceError", "force", "{:+.1%}"), ("momentError", "moment", "{:+.1%}"),
                  ("incidentHeightRatio", "H at x = 4 m / H", "{:.3f}"),
                  ("forceErrorIncident", "force (arriving H)", "{:+.1%}"),
@@ -169,8 +169,10 @@ def main():
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o")
             for x, y, t in pts:
                 ax.annotate(t, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
-            from matplotlib.ticker import NullFormatter
-            for axis in (ax.xaxis, ax.yaxis):
+            from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+            for axis in (ax.xaxis, ax.yaxis):  # labels at 1, 2, 5 x 10^n: runs within a decade too
+                axis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+                axis.set_major_formatter(FuncFormatter(lambda v, _: "%g" % v))
                 axis.set_minor_formatter(NullFormatter())
             ax.margins(0.25)
             ax.set_xlabel("wall time [s] (2 vCPUs)")
