@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <unordered_set>
 
 namespace sph {
@@ -24,12 +23,8 @@ struct KeyHash {
 };
 }  // namespace
 
-std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension) {
-  return fitBoxLattice(min, max, dx, dimension, std::numeric_limits<int>::max());
-}
-
-FittedPoints fillBoxLatticeCut(const Vec3& min, const Vec3& max, double dx, int dimension,
-                               const std::array<std::vector<double>, 3>& planes) {
+FittedPoints fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension,
+                            const std::array<std::vector<double>, 3>& planes) {
   // Per axis the coordinates and spacings (in dx) of the pieces' points.
   std::array<std::vector<std::pair<double, double>>, 3> along;
   for (int a = 0; a < 3; ++a) {

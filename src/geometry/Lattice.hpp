@@ -8,26 +8,24 @@
 
 namespace sph {
 
-// A fluid box's points (2D: the x–z plane, y = 0): fitted to the box as fitBoxLattice (per
-// axis n = max(1, round(side / dx)) points at the spacing side / n, half a spacing inside every
-// face), all of them. So the box holds its volume exactly and its particles are about dx from
-// the walls laid on its faces whatever its size. Laid at dx from the lower corner, a 0.585 m
-// side at dx 0.03125 put the last column 0.72 dx from the side wall, and fluid went through the
-// wall beside the paddle within 1 s; a 0.5 m depth at dx 0.04 was 0.48 m.
-std::vector<Vec3> fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension);
-
 // Points with the volume of each one's cell, in dx^dimension (the particles' mass factor).
 struct FittedPoints {
   std::vector<Vec3> points;
   std::vector<double> volume;
 };
-// fillBoxLattice with the box also cut, per axis, at `planes` (the faces of solid boxes inside
-// it): each piece is fitted as a whole box is, and one under dx/2 long holds no points. So the
-// fluid stands about dx from those bodies' outer points (fitBoxLattice) as it does from the
-// walls; fitted to the basin alone, the breakwater's faces were 0.86-1.46 dx from the fluid.
-// Planes outside (min, max) are ignored; without planes the points are fillBoxLattice's.
-FittedPoints fillBoxLatticeCut(const Vec3& min, const Vec3& max, double dx, int dimension,
-                               const std::array<std::vector<double>, 3>& planes);
+// A fluid box's points (2D: the x–z plane, y = 0), fitted to the box as fitBoxLattice (per
+// axis n = max(1, round(side / dx)) points at the spacing side / n, half a spacing inside every
+// face), all of them. So the box holds its volume exactly and its particles are about dx from
+// the walls laid on its faces whatever its size. Laid at dx from the lower corner, a 0.585 m
+// side at dx 0.03125 put the last column 0.72 dx from the side wall, and fluid went through the
+// wall beside the paddle within 1 s; a 0.5 m depth at dx 0.04 was 0.48 m.
+// The box is also cut, per axis, at `planes` (the faces of solid boxes inside it): each piece
+// is fitted as a whole box is, and one under dx/2 long holds no points. So the fluid stands
+// about dx from those bodies' outer points as it does from the walls; fitted to the basin
+// alone, the breakwater's faces were 0.86-1.46 dx from the fluid. Planes outside (min, max)
+// are ignored.
+FittedPoints fillBoxLattice(const Vec3& min, const Vec3& max, double dx, int dimension,
+                            const std::array<std::vector<double>, 3>& planes = {});
 
 // A solid box's own lattice: per axis n = max(1, round(side / dx)) points at the spacing
 // side / n, half a spacing inside both faces, so whatever the box's size the fluid lattice

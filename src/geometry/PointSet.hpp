@@ -25,7 +25,7 @@ class PointSet {
 
   // Adds a point, removing those closer than dx/2 (of earlier entries, or of this one where
   // two faces' layers meet).
-  void add(const Vec3& p, int entry, int group, double volume = 1.0) {
+  void add(const Vec3& p, int entry, int group, double volume) {
     forNear(p, [&](Item& it) {
       if ((it.p - p).norm() < 0.5 * dx_ * (1 - 1e-9)) it.alive = false;
     });

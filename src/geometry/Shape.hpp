@@ -35,7 +35,7 @@ class Shape {
   virtual ~Shape() = default;
   virtual bool inside(const Vec3& p) const = 0;
   // Fluid lattice points inside the shape and below fit.level, with their cells. A box fits its
-  // lattice to the level and to fit.planes (Lattice.hpp: fillBoxLatticeCut); other shapes cut
+  // lattice to the level and to fit.planes (Lattice.hpp: fillBoxLattice); other shapes cut
   // at the level, on the plain lattice (cells of dx^dim).
   virtual FittedPoints fluidPoints(const FluidFit& fit) const = 0;
   // Walls around the shape with fluid inside it (a tank): layers outside its faces.

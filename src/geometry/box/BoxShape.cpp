@@ -57,7 +57,7 @@ FittedPoints BoxShape::fluidPoints(const FluidFit& fit) const {
   // Fitted to the box below the level and to the planes; a level at or below the bottom leaves
   // no fluid.
   if (fit.level <= min_.z()) return {};
-  return fillBoxLatticeCut(min_, fluidMax(fit.level), ctx_.dx, ctx_.dimension, fit.planes);
+  return fillBoxLattice(min_, fluidMax(fit.level), ctx_.dx, ctx_.dimension, fit.planes);
 }
 
 std::vector<Vec3> BoxShape::containerWallPoints() const {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "geometry/CaseBuilder.hpp"
@@ -41,7 +42,7 @@ CaseBuildResult build(const std::string& setup) {
 
 TEST(Lattice, FluidBoxCountAndMassMatchVolume2D) {
   const double dx = 0.01;
-  auto pts = fillBoxLattice({0, 0, 0}, {1, 0, 2}, dx, 2);
+  auto pts = fillBoxLattice({0, 0, 0}, {1, 0, 2}, dx, 2).points;
   EXPECT_EQ(pts.size(), 100u * 200u);
   const double mass = 1000 * dx * dx * pts.size();
   EXPECT_NEAR(mass, 1000 * 1.0 * 2.0, 1000 * dx * dx);
@@ -56,13 +57,13 @@ TEST(Lattice, FluidBoxCountAndMassMatchVolume2D) {
 TEST(Lattice, FluidBoxFittedToANonMultipleBox3D) {
   const double dx = 0.03;  // 0.5/0.03 = 16.7, 0.4/0.03 = 13.3, 0.3/0.03 = 10
   const Vec3 lo{0, 0, 0}, hi{0.5, 0.4, 0.3};
-  auto pts = fillBoxLattice(lo, hi, dx, 3);
+  auto pts = fitBoxLattice(lo, hi, dx, 3, std::numeric_limits<int>::max());
   ASSERT_EQ(pts.size(), 17u * 13u * 10u);
-  const FittedPoints cut = fillBoxLatticeCut(lo, hi, dx, 3, {});
+  const FittedPoints cut = fillBoxLattice(lo, hi, dx, 3);
   ASSERT_EQ(cut.points.size(), pts.size());
   double v = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    EXPECT_TRUE(cut.points[i] == pts[i]);  // without planes: fillBoxLattice's points
+    EXPECT_TRUE(cut.points[i] == pts[i]);  // a solid box's fit with every layer kept
     v += cut.volume[i] * dx * dx * dx;
   }
   EXPECT_NEAR(v, 0.5 * 0.4 * 0.3, 1e-12);
@@ -74,7 +75,7 @@ TEST(Lattice, FluidBoxFittedToANonMultipleBox3D) {
     EXPECT_NEAR(mn[a], step[a] / 2, 1e-12) << "axis " << a;
     EXPECT_NEAR(hi[a] - mx[a], step[a] / 2, 1e-12) << "axis " << a;
   }
-  for (double f : fillBoxLatticeCut(lo, {0.51, 0.39, 0.3}, dx, 3, {}).volume)  // whole numbers of dx
+  for (double f : fillBoxLattice(lo, {0.51, 0.39, 0.3}, dx, 3).volume)  // whole numbers of dx
     EXPECT_NEAR(f, 1.0, 1e-12);
 }
 
@@ -84,7 +85,7 @@ TEST(Lattice, FluidBoxFittedToANonMultipleBox3D) {
 TEST(Lattice, FluidBoxCutAtPlanesInsideIt2D) {
   const double dx = 0.1;
   const Vec3 lo{0, 0, 0}, hi{1, 0, 0.5};
-  const FittedPoints f = fillBoxLatticeCut(lo, hi, dx, 2, {{{0.33, 0.36, 1.7, -2}, {0.5}, {0.2}}});
+  const FittedPoints f = fillBoxLattice(lo, hi, dx, 2, {{{0.33, 0.36, 1.7, -2}, {0.5}, {0.2}}});
   // x pieces 0.33 (3 points 0.11 apart), 0.03 (none), 0.64 (6, 0.64/6); z 0.2 (2) and 0.3 (3);
   // 2D ignores y
   std::vector<double> xs, zs;
@@ -320,7 +321,7 @@ TEST(Lattice, SolidBoxLatticeIsFittedToTheBox) {
   EXPECT_EQ(xs, (std::set<long>{1775, 1925}));  // 2 columns at 0.015, 0.0075 inside each face
   EXPECT_EQ(thin.size(), 2u * 40u);
   auto whole = fitBoxLattice({0.08, 0, 0}, {0.2, 0, 0.8}, dx, 2, 100);  // every point kept
-  auto plain = fillBoxLattice({0.08, 0, 0}, {0.2, 0, 0.8}, dx, 2);
+  auto plain = fillBoxLattice({0.08, 0, 0}, {0.2, 0, 0.8}, dx, 2).points;
   ASSERT_EQ(whole.size(), plain.size());
   for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_NEAR((whole[i] - plain[i]).norm(), 0.0, 1e-12);
   // Only `layers` from each face are kept: 0.12 m = 6 columns, 2 layers -> 4 at mid-height.
