@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <set>
+#include <sstream>
 
 #include "boundary/Periodicity.hpp"
 #include "geometry/Hydrostatics.hpp"
@@ -16,6 +17,12 @@ namespace sph {
 namespace {
 
 const std::vector<std::string> roles = {"fluid", "wall", "structure", "cut", "paddle"};
+
+std::string num(double v) {  // as a dictionary would hold it: 0.05, not 0.050000
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 // What the builder keeps of each geometry entry.
 struct EntryState {
@@ -132,6 +139,10 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
       }
       // Fluid below the level, outside every earlier solid body, never on a boundary particle.
       const FittedPoints fp = shape.fluidPoints(fit);
+      if (fp.points.empty() && d.found("level") && s.level <= lo.z() + 0.5 * dx)
+        d.error("level", "the entry '" + names[e] + "' makes no particles: level " + num(s.level) +
+                             " is at or below the bottom of its shape (z = " + num(lo.z()) +
+                             ") at dx = " + num(dx));
       for (std::size_t i = 0; i < fp.points.size(); ++i) {
         const Vec3& p = fp.points[i];
         bool keep = true;
@@ -147,8 +158,7 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
       pts = s.containerWall ? shape.containerWallPoints() : shape.solidBodyPoints();
       volume.assign(pts.size(), shape.boundaryVolumeFactor());
     }
-    if (pts.empty())
-      d.error("role", "the entry '" + names[e] + "' makes no particles at dx = " + std::to_string(dx));
+    if (pts.empty()) d.error("role", "the entry '" + names[e] + "' makes no particles at dx = " + num(dx));
     if (s.solid && s.box) {
       // A solid box thinner than its boundary layers leaves the fluid beside it short of support
       // (a one-column paddle: docs/geometry.md).

@@ -373,4 +373,12 @@ TEST(CaseBuilder, ErrorsNameTheKey) {
   } catch (const FatalIOError& e) {
     EXPECT_NE(std::string(e.what()).find("fluid wall structure cut"), std::string::npos) << e.what();
   }
+  try {  // a level at the bed: the level is named, not the role
+    build("dimension 2; dx 0.1; geometry { a { type box; role fluid; min (0 0 0); max (1 0 1); level 0; } }");
+    FAIL();
+  } catch (const FatalIOError& e) {
+    EXPECT_EQ(e.key(), "level") << e.what();
+    EXPECT_NE(std::string(e.what()).find("at or below the bottom of its shape"), std::string::npos)
+        << e.what();
+  }
 }
