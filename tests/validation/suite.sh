@@ -59,6 +59,9 @@ setViscosity() {
     *) echo "setViscosity: laminar or artificial, not '$1'" >&2; return 1 ;;
   esac
 }
+setCylinderOnBed() {  # the cylinder standing on the bed (point1 at z = 0), the tutorial's until session 14
+  sed -i 's/^\(        point1  *\)(6.6 2.5 [-0-9.]*);/\1(6.6 2.5 0);/' system/setupDict
+}
 setWalls() {
   case $1 in
     paper) ;;
@@ -226,15 +229,19 @@ cylinderCase() {
 cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and moment within 10 %) and
   # B (10 cm), cflNumber CFL (the tutorial's 0.2 leaves the label as it was). cylinderVisc=artificial
   # before it: Monaghan's alpha 0.01 instead of the tutorial's laminar viscosity (the tutorial's
-  # until session 13, so the runs before then are the -artificial ones)
+  # until session 13, so the runs before then are the -artificial ones). cylinderFoot=onBed: the
+  # cylinder standing on the bed instead of through it (the tutorial's until session 14: every
+  # run before then is an -onBed one)
   local dx=$1 cfl=$2 c H tol label ops=()
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
+  [ "${cylinderFoot:-}" = onBed ] && ops+=(setCylinderOnBed)
   for c in "$@"; do
     cylinderCase "$c"
     label=case$c-dx$dx
     [ "$cfl" = 0.2 ] || label=$label-cfl$cfl
     [ "${cylinderVisc:-laminar}" = laminar ] || label=$label-$cylinderVisc
+    [ "${cylinderFoot:-}" = onBed ] && label=$label-onBed
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
       "setCfl $cfl" "${ops[@]}" || continue
@@ -252,7 +259,7 @@ cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's
   # not a symmetry plane; dfp frees it.
   # The cylinder comes first in setupDict, so that the wall keeps its particles inside it: else
   # the fluid leaks through the seam where the cylinder meets the symmetry wall. Artificial
-  # viscosity (alpha 0.01), as these runs were made (session 11)
+  # viscosity (alpha 0.01) and the cylinder on the bed, as these runs were made (session 11)
   local dx=$1 cfl=$2 wall=$3 c H tol f=system/setupDict
   shift 3
   for c in "$@"; do
@@ -262,7 +269,7 @@ cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's
       "sed -i 's/(12 5 \$depth)/(12 2.5 \$depth)/' $f" "sed -i 's/ 2.5) (/ 2.4) (/g' system/controlDict" \
       "perl -0pi -e 's/(geometry\n\{\n)(.*?)(    cylinder[^\n]*\n    \{.*?\n    \}\n)/\$1\$3\$2/s' $f" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
-      "setCfl $cfl" "setWalls $wall" "setViscosity artificial" || continue
+      "setCfl $cfl" "setWalls $wall" "setViscosity artificial" setCylinderOnBed || continue
     check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --factor 2 --json ../metrics.json $tol
   done
 }
@@ -340,8 +347,9 @@ levelRuns() {  # LEVEL: the level's runs
       sphericLadder 2 0.0367 0.0275 0.0183
       sphericLadder 6 0.0275
       basin3D 0.1 0.05
-      cylinderVisc=artificial cylinderCases 0.05 0.2 A B
-      cylinderVisc=artificial cylinderCases 0.05 0.4 A B
+      cylinderFoot=onBed cylinderVisc=artificial cylinderCases 0.05 0.2 A B
+      cylinderFoot=onBed cylinderVisc=artificial cylinderCases 0.05 0.4 A B
+      cylinderFoot=onBed cylinderCases 0.05 0.4 A B
       cylinderCases 0.05 0.4 A B
       cylinderHalf 0.05 0.4 dfp A
       cylinderHalf 0.05 0.4 paper A
