@@ -5,12 +5,12 @@
 #include <limits>
 #include <memory>
 #include <set>
-#include <sstream>
 
 #include "boundary/Periodicity.hpp"
 #include "geometry/Hydrostatics.hpp"
 #include "geometry/PointSet.hpp"
 #include "geometry/Shape.hpp"
+#include "io/TimeName.hpp"
 
 namespace sph {
 
@@ -18,11 +18,7 @@ namespace {
 
 const std::vector<std::string> roles = {"fluid", "wall", "structure", "cut", "paddle"};
 
-std::string num(double v) {  // as a dictionary would hold it: 0.05, not 0.050000
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return timeName(v, 10); }  // 0.05, not 0.050000
 
 // What the builder keeps of each geometry entry.
 struct EntryState {
