@@ -231,17 +231,20 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # before it: Monaghan's alpha 0.01 instead of the tutorial's laminar viscosity (the tutorial's
   # until session 13, so the runs before then are the -artificial ones). cylinderFoot=onBed: the
   # cylinder standing on the bed instead of through it (the tutorial's until session 14: every
-  # run before then is an -onBed one)
+  # run before then is an -onBed one). cylinderWalls=dfp: densityFromPressure walls, which let the
+  # fluid beside a vertical wall (here the cylinder's face) rise and fall (docs/departures.md)
   local dx=$1 cfl=$2 c H tol label ops=()
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
   [ "${cylinderFoot:-}" = onBed ] && ops+=(setCylinderOnBed)
+  [ "${cylinderWalls:-paper}" = paper ] || ops+=("setWalls $cylinderWalls")
   for c in "$@"; do
     cylinderCase "$c"
     label=case$c-dx$dx
     [ "$cfl" = 0.2 ] || label=$label-cfl$cfl
     [ "${cylinderVisc:-laminar}" = laminar ] || label=$label-$cylinderVisc
     [ "${cylinderFoot:-}" = onBed ] && label=$label-onBed
+    [ "${cylinderWalls:-paper}" = paper ] || label=$label-$cylinderWalls
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
       "setCfl $cfl" "${ops[@]}" || continue
@@ -351,6 +354,7 @@ levelRuns() {  # LEVEL: the level's runs
       cylinderFoot=onBed cylinderVisc=artificial cylinderCases 0.05 0.4 A B
       cylinderFoot=onBed cylinderCases 0.05 0.4 A B
       cylinderCases 0.05 0.4 A B
+      cylinderWalls=dfp cylinderCases 0.05 0.4 A
       cylinderHalf 0.05 0.4 dfp A
       cylinderHalf 0.05 0.4 paper A
       breakwaterCases 0.027778 0.4 dfp
