@@ -19,9 +19,10 @@ depth integral, rho g tanh(kd)/k, over the cylinder's faces, each taking the eta
 cell extrapolated to the face. The moment's depth profile is the same at every point, so in this
 theory the moment's ratio to MacCamy & Fuchs equals the force's.
 
-    linearBasin.py [--width 5] [--h 0.02] [--end 13] [--case DIR --window 9 13] [--surface]
+    linearBasin.py [--width 5] [--h 0.02] [--end 13] [--case DIR --window 9 13] [--harmonic] [--surface]
 prints the force per wave period against MacCamy & Fuchs and, with --case, a run's force
-(postProcessing/cylinder) against both. --surface also compares the rise and fall of the water
+(postProcessing/cylinder) against both (the window's figure always as cylinderForce.py takes it:
+half the mean range). --surface also compares the rise and fall of the water
 beside the cylinder: in the run's time folders within the window, the mean height of the three
 highest fluid particles in sectors (+-20 degrees) in front of, beside and behind the cylinder, at
 its face (r 0.23-0.30 m) and further out; half its range over those instants against the
@@ -95,12 +96,20 @@ def simulate(H=0.06, T=1.2, d=0.5, a=0.23, h=0.02, width=5.0, length=12.0, x0=0.
     return t, F, E
 
 
-def periods(t, v, start, T):
-    """Half the range in each whole period from start: [(t0, amplitude)]."""
-    out, t0 = [], start
+def periods(t, v, start, T, harmonic=False):
+    """Each whole period from start: [(t0, amplitude)], the amplitude half the range, or with
+    harmonic that of the first harmonic (a least-squares fit of the mean and the first two
+    harmonics over the period: blind to noise well above the wave's frequency)."""
+    out, t0, w = [], start, 2 * math.pi / T
     while t0 + T <= t[-1] + 1e-9:
         s = (t >= t0 - 1e-9) & (t < t0 + T - 1e-9)
-        out.append((t0, 0.5 * float(np.ptp(v[s]))))
+        if harmonic:
+            ts = t[s]
+            A = np.stack([np.ones_like(ts), np.cos(w * ts), np.sin(w * ts), np.cos(2 * w * ts), np.sin(2 * w * ts)], 1)
+            c = np.linalg.lstsq(A, v[s], rcond=None)[0]
+            out.append((t0, float(math.hypot(c[1], c[2]))))
+        else:
+            out.append((t0, 0.5 * float(np.ptp(v[s]))))
         t0 += T
     return out
 
@@ -141,6 +150,8 @@ def main():
     ap.add_argument("--first", type=float, default=7.8, help="the first period tabulated starts here [s]")
     ap.add_argument("--case", default=None, help="a verticalCylinder3D run: its force against this theory")
     ap.add_argument("--window", type=float, nargs=2, default=(9.0, 13.0))
+    ap.add_argument("--harmonic", action="store_true",
+                    help="per period, the first harmonic's amplitude (for a noisy run) instead of half the range")
     ap.add_argument("--surface", action="store_true", help="with --case: the water's rise and fall beside the cylinder")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
@@ -155,11 +166,12 @@ def main():
         run = (f[:, 0], f[:, 1])
     print("linear theory of the basin: %g m wide, h = %g m, H = %g m, T = %g s; MacCamy & Fuchs F0 = %.3f N"
           % (a.width, a.h, a.H, a.T, F0))
-    print("  period [s]    theory/F0" + ("    run/F0   run/theory" if run else ""))
-    for t0, fa in periods(t, F, a.first, a.T):
+    print("  period [s]    theory/F0" + ("    run/F0   run/theory" if run else "") +
+          ("   (first harmonic)" if a.harmonic else "   (half the range)"))
+    for t0, fa in periods(t, F, a.first, a.T, a.harmonic):
         line = "  %5.1f-%5.1f   %7.3f" % (t0, t0 + a.T, fa / F0)
         if run:
-            ra = periods(run[0], run[1], t0, a.T)[0][1] if run[0][-1] >= t0 + a.T else float("nan")
+            ra = periods(run[0], run[1], t0, a.T, a.harmonic)[0][1] if run[0][-1] >= t0 + a.T else float("nan")
             line += "   %7.3f   %7.3f" % (ra / F0, ra / fa)
         print(line)
     sel = (t >= a.window[0]) & (t <= a.window[1])
