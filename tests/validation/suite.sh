@@ -355,6 +355,7 @@ levelRuns() {  # LEVEL: the level's runs
       cylinderFoot=onBed cylinderCases 0.05 0.4 A B
       cylinderCases 0.05 0.4 A B
       cylinderWalls=dfp cylinderCases 0.05 0.4 A
+      cylinderFoot=onBed cylinderWalls=dfp cylinderCases 0.05 0.4 A
       cylinderHalf 0.05 0.4 dfp A
       cylinderHalf 0.05 0.4 paper A
       breakwaterCases 0.027778 0.4 dfp
