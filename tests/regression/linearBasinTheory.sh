@@ -8,8 +8,6 @@
 . "$(dirname "$0")/common.sh.inc"
 cd "$checks"
 $PY - <<'P'
-import math
-import numpy as np
 import linearBasin as lb
 import cylinderForce
 H, T = 0.06, 1.2

@@ -13,6 +13,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${1:-$root/validation/cylinderSeam}
 . "$root/etc/bashrc"
 PY=${PY:-/usr/bin/python3}
+. "$root/tests/validation/suite.sh"  # setCylinderOnBed, setWalls (functions only)
 one() {  # NAME: through|onbed - paper|dfp
   local dir=$out/$1
   rm -rf "$dir"
@@ -20,25 +21,21 @@ one() {  # NAME: through|onbed - paper|dfp
   cp -r "$root/tutorials/verticalCylinder3D" "$dir"
   cd "$dir" || exit 1
   rm constant/waveProperties
-  $PY - "$1" <<'P' || exit 1
-import re, sys
-v = sys.argv[1]
+  [ "${1%%-*}" = through ] || setCylinderOnBed
+  setWalls "${1#*-}" || exit 1
+  $PY - <<'P' || exit 1
+import re
 s = open("system/setupDict").read()
 s = re.sub(r"    paddle .*?\n    \}\n", "", s, flags=re.S)
 for a, b in (("max (12.1  5.1  1.5);", "max (1.3  1.3  1.5);"), ("max     (12 5 0.8);", "max     (1.2 1.2 0.8);"),
              ("max     (12 5 $depth);", "max     (1.2 1.2 $depth);"), ("min     (0.2 0 0);", "min     (0 0 0);"),
-             ("point1  (6.6 2.5 -0.15);", "point1  (0.6 0.6 %s);" % ("-0.15" if v.startswith("through") else "0")),
-             ("point2  (6.6 2.5 0.8);", "point2  (0.6 0.6 0.8);")):
+             ("point1  (6.6 2.5 ", "point1  (0.6 0.6 "), ("point2  (6.6 2.5 0.8);", "point2  (0.6 0.6 0.8);")):
     assert a in s, a
     s = s.replace(a, b)
 open("system/setupDict", "w").write(s)
 c = open("system/controlDict").read()
 c = re.sub(r"endTime\s+[0-9.]+;", "endTime         4;", c).replace("CofR            (6.6 2.5 0);", "CofR            (0.6 0.6 0);")
 open("system/controlDict", "w").write(re.sub(r"    surfaceElevation .*?\n    \}\n", "", c, flags=re.S))
-if v.endswith("dfp"):
-    p = open("constant/sphProperties").read()
-    assert "    beta        0.7;" in p
-    open("constant/sphProperties", "w").write(p.replace("    beta        0.7;", "    beta        0.7;\n    densityFromPressure yes;"))
 P
   setupCase > log.setupCase 2>&1 && OMP_NUM_THREADS=1 wcsphSolver > log.wcsphSolver 2>&1 || echo "$1: failed"
 }

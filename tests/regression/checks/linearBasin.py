@@ -19,14 +19,15 @@ depth integral, rho g tanh(kd)/k, over the cylinder's faces, each taking the eta
 cell extrapolated to the face. The moment's depth profile is the same at every point, so in this
 theory the moment's ratio to MacCamy & Fuchs equals the force's.
 
-    linearBasin.py [--width 5] [--h 0.02] [--end 13] [--case DIR --window 9 13] [--harmonic] [--surface]
+    linearBasin.py [--width 5] [--h 0.02] [--end 13] [--case DIR --window 9 13] [--harmonic] [--surface] [--gauges]
 prints the force per wave period against MacCamy & Fuchs and, with --case, a run's force
 (postProcessing/cylinder) against both (the window's figure always as cylinderForce.py takes it:
 half the mean range). --surface also compares the rise and fall of the water
 beside the cylinder: in the run's time folders within the window, the mean height of the three
 highest fluid particles in sectors (+-20 degrees) in front of, beside and behind the cylinder, at
 its face (r 0.23-0.30 m) and further out; half its range over those instants against the
-theory's eta sampled at the same instants (the sectors' mid radius)."""
+theory's eta sampled at the same instants (the sectors' mid radius). --gauges: the wave height
+per period at the run's surfaceElevation gauges against the theory's at the same points."""
 import argparse
 import json
 import math
@@ -120,14 +121,14 @@ RINGS = ((0.23, 0.30), (0.30, 0.40), (0.55, 0.65))
 
 def surface(case, window, xc=6.6, yc=2.5):
     """{(sector, ring): (times, heights)} of the run's fluid surface beside the cylinder."""
-    import h5py
-    times = sorted(float(n) for n in os.listdir(case)
-                   if n.replace(".", "").isdigit() and os.path.exists(os.path.join(case, n, "particles.h5")))
-    times = [t for t in times if window[0] <= t <= window[1]]
+    import particles  # h5py only where the time folders are read
     out = {}
-    for t in times:
-        with h5py.File(os.path.join(case, "%g" % t, "particles.h5"), "r") as f:
-            q = f["position"][:][f["type"][:] == 0]
+    for name in particles.times(case):
+        t = float(name)
+        if not window[0] <= t <= window[1]:
+            continue
+        p = particles.read(case, name)
+        q = p["position"][p["type"] == 0]
         r, th = np.hypot(q[:, 0] - xc, q[:, 1] - yc), np.abs(np.arctan2(q[:, 1] - yc, q[:, 0] - xc))
         for name, s0 in SECTORS:
             for ring in RINGS:
@@ -136,6 +137,12 @@ def surface(case, window, xc=6.6, yc=2.5):
                 out.setdefault((name, ring), ([], []))[0].append(t)
                 out[(name, ring)][1].append(z)
     return out
+
+
+def gauge_points(path):
+    """The (x, y) of each gauge in a surfaceElevation.dat header ("# Gauge k (x y)")."""
+    return [tuple(float(v) for v in l.split("(")[1].split(")")[0].split()[:2]) for l in open(path)
+            if l.startswith("# Gauge")]
 
 
 def main():
@@ -153,17 +160,31 @@ def main():
     ap.add_argument("--harmonic", action="store_true",
                     help="per period, the first harmonic's amplitude (for a noisy run) instead of half the range")
     ap.add_argument("--surface", action="store_true", help="with --case: the water's rise and fall beside the cylinder")
+    ap.add_argument("--gauges", action="store_true",
+                    help="with --case: the wave height per period at the run's surfaceElevation gauges against the theory's")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     F0, _, _ = cylinderForce.ppp.maccamy_fuchs(a.H, a.T, a.d, a.a)
     pts = [(name, ring, 6.6 + 0.5 * sum(ring) * math.cos(s0), a.width / 2 + 0.5 * sum(ring) * math.sin(s0))
            for name, s0 in SECTORS for ring in RINGS]
-    t, F, E = simulate(H=a.H, T=a.T, d=a.d, a=a.a, h=a.h, width=a.width, end=a.end,
-                       gauges=[(x, y) for _, _, x, y in pts])
-    run = None
+    run, gauges = None, []
     if a.case:
-        f = np.loadtxt(latest(a.case, "cylinder", "force.dat"), comments="#")
+        path = latest(a.case, "cylinder", "force.dat")
+        if path is None:
+            sys.exit("linearBasin.py: %s has no postProcessing/cylinder/*/force.dat (the tutorial's forces object "
+                     "'cylinder')" % a.case)
+        f = np.loadtxt(path, comments="#", ndmin=2)
         run = (f[:, 0], f[:, 1])
+        if a.gauges:
+            gpath = latest(a.case, "surfaceElevation", "surfaceElevation.dat")
+            if gpath is None:
+                sys.exit("linearBasin.py: --gauges: %s has no postProcessing/surfaceElevation/*/surfaceElevation.dat"
+                         % a.case)
+            g = np.loadtxt(gpath, comments="#", ndmin=2)
+            # the run's gauges about its cylinder (6.6, 2.5), the theory's about its basin's centre line
+            gauges = [(x, y - 2.5 + a.width / 2) for x, y in gauge_points(gpath)]
+    t, F, E = simulate(H=a.H, T=a.T, d=a.d, a=a.a, h=a.h, width=a.width, end=a.end,
+                       gauges=[(x, y) for _, _, x, y in pts] + gauges)
     print("linear theory of the basin: %g m wide, h = %g m, H = %g m, T = %g s; MacCamy & Fuchs F0 = %.3f N"
           % (a.width, a.h, a.H, a.T, F0))
     print("  period [s]    theory/F0" + ("    run/F0   run/theory" if run else "") +
@@ -194,6 +215,16 @@ def main():
             ra, ta = 0.5 * np.ptp(zs), 0.5 * np.ptp(np.interp(ts, t, E[:, k]))
             print("  %-6s  %.2f-%.2f   %.4f   %.4f   %.3f" % (name, *ring, ra, ta, ra / ta))
             res["surface_%s_%g" % (name, ring[0])] = ra / ta
+    if gauges:
+        print("the wave height over H at the run's gauges, per period (run / theory)")
+        print("  period [s]  " + "".join("  (%5.2f %5.2f)" % (x, y + 2.5 - a.width / 2) for x, y in gauges))
+        for t0, _ in periods(t, F, a.first, a.T):
+            if g[-1, 0] < t0 + a.T - 1e-9:
+                break
+            sr, st = (g[:, 0] >= t0) & (g[:, 0] < t0 + a.T), (t >= t0) & (t < t0 + a.T)
+            print("  %5.1f-%5.1f " % (t0, t0 + a.T) + "".join(
+                "    %4.2f / %4.2f" % (np.ptp(g[sr, 1 + k]) / a.H, np.ptp(E[st, len(pts) + k]) / a.H)
+                for k in range(len(gauges))))
     if a.json:
         with open(a.json, "w") as out:
             json.dump(res, out, indent=1)
