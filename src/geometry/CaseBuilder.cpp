@@ -20,6 +20,20 @@ const std::vector<std::string> roles = {"fluid", "wall", "structure", "cut", "pa
 
 std::string num(double v) { return timeName(v, 10); }  // 0.05, not 0.050000
 
+// Whether p lies deeper than d inside the shape along every axis (in 2D, x and z): a point of a
+// body's skin has a neighbour outside within d.
+bool deepInside(const Shape& shape, const Vec3& p, double d, int dimension) {
+  for (int a = 0; a < 3; ++a) {
+    if (dimension == 2 && a == 1) continue;
+    for (double sgn : {-1.0, 1.0}) {
+      Vec3 q = p;
+      q[a] += sgn * d;
+      if (!shape.inside(q)) return false;
+    }
+  }
+  return true;
+}
+
 // What the builder keeps of each geometry entry.
 struct EntryState {
   std::string name, role;
@@ -171,8 +185,21 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
               " boundary layers: the fluid beside it lacks the kernel's support (docs/geometry.md)");
       }
     }
-    if (s.solid)  // what earlier entries put inside a solid body is removed
-      set.removeInside([&](const PointSet::Item& it) { return shape.inside(it.p); });
+    // What earlier entries put inside a solid body is removed, except the boundary particles of
+    // its skin (within dx/2 of its surface), which go only if closer than dx/4 to one of the
+    // body's particles: a bed that the body goes through keeps its lattice up to the body's
+    // outer layer, so no hole wider than the lattice's opens at the seam (docs/geometry.md).
+    const auto isBoundary = [&](const PointSet::Item& it) {
+      return entries[static_cast<std::size_t>(it.entry)].type != ParticleType::fluid;
+    };
+    if (s.solid)
+      set.removeInside([&](const PointSet::Item& it) {
+        return shape.inside(it.p) &&
+               (!isBoundary(it) || deepInside(shape, it.p, 0.5 * dx * (1 - 1e-6), ctx.dimension));
+      });
+    const auto skin = [&](const PointSet::Item& it) {
+      return s.solid && it.entry != entry && isBoundary(it) && shape.inside(it.p);
+    };
     std::vector<int> plate(pts.size(), 0);
     int nPlates = 1;
     const double width = s.role == "paddle" ? d.getScalarOr("plateWidth", 5 * dx) : 1.0;
@@ -183,7 +210,8 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
     }
     const int firstGroup = static_cast<int>(groupEntry.size());
     for (int k = 0; k < nPlates; ++k) groupEntry.push_back(entry);
-    for (std::size_t i = 0; i < pts.size(); ++i) set.add(pts[i], entry, firstGroup + plate[i], volume[i]);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      set.add(pts[i], entry, firstGroup + plate[i], volume[i], skin);
   }
 
   // Fluid too close to a boundary particle (a box side that is not a whole number of dx, a

@@ -24,13 +24,18 @@ class PointSet {
   std::vector<Item> items;
 
   // Adds a point, removing those closer than dx/2 (of earlier entries, or of this one where
-  // two faces' layers meet).
-  void add(const Vec3& p, int entry, int group, double volume) {
+  // two faces' layers meet); those that `spare` selects only if closer than dx/4.
+  template <class Spare>
+  void add(const Vec3& p, int entry, int group, double volume, const Spare& spare) {
     forNear(p, [&](Item& it) {
-      if ((it.p - p).norm() < 0.5 * dx_ * (1 - 1e-9)) it.alive = false;
+      const double r = (spare(it) ? 0.25 : 0.5) * dx_ * (1 - 1e-9);
+      if ((it.p - p).norm() < r) it.alive = false;
     });
     cells_[key(cell(p.x()), cell(p.y()), cell(p.z()))].push_back(items.size());
     items.push_back({p, entry, group, true, volume});
+  }
+  void add(const Vec3& p, int entry, int group, double volume) {
+    add(p, entry, group, volume, [](const Item&) { return false; });
   }
   // Whether a live point that `sel` selects lies closer than r (<= dx) to p.
   template <class Sel>

@@ -5,8 +5,9 @@
 # walls or densityFromPressure, 4 s, the four runs at once on one thread each. Prints per run
 # the fluid particles lost and the step-to-step scatter of the in-line force (its standard
 # deviation about a running mean of 9 samples, 3-4 s). Measured in session 15: through the bed
-# with densityFromPressure loses fluid through the seam and its force scatters by about 100 N;
-# the other three lose none and scatter by under 0.5 N.
+# with densityFromPressure lost fluid through the seam (172 particles) and its force scattered
+# by 98 N; the other three lost none and scattered by under 0.5 N. Since session 16 setupCase
+# keeps the bed's particles in the cylinder's skin (docs/geometry.md) and none is lost.
 #   tests/validation/cylinderSeam.sh [DIR]   (default validation/cylinderSeam)
 set -u
 root=$(cd "$(dirname "$0")/../.." && pwd)

@@ -269,17 +269,57 @@ TEST(ShapeWall, FluidKeepsHalfDxFromEveryWallAndEntriesNeverOverlap) {
                 r.particles.count(ParticleType::fluid),
                 r.particles.size() - r.particles.count(ParticleType::fluid));
     EXPECT_GE(d, 0.5 * 0.01);
-    // Particles of different entries: none closer than dx/2.
+    // Particles of different entries: none closer than dx/2, except a wall's particles in the
+    // skin of a structure that goes through it (the pile's foot in the bed), none closer than dx/4.
     const ParticleStore& ps = r.particles;
     std::vector<Vec3> all;
     for (std::size_t i = 0; i < ps.size(); ++i) all.emplace_back(ps.x[i], ps.y[i], ps.z[i]);
     Grid g(all, 0.01);
-    std::size_t overlaps = 0;
+    std::size_t overlaps = 0, seam = 0;
     for (std::size_t i = 0; i < all.size(); ++i)
       g.forNear(all[i], [&](std::size_t j, const Vec3& q) {
-        overlaps += ps.group[j] != ps.group[i] && (all[i] - q).norm() < 0.5 * 0.01;
+        if (ps.group[j] == ps.group[i] || (all[i] - q).norm() >= 0.5 * 0.01) return;
+        const auto w = static_cast<std::uint8_t>(ParticleType::wall),
+                   st = static_cast<std::uint8_t>(ParticleType::structure);
+        const bool wallAndBody =
+            (ps.type[i] == w && ps.type[j] == st) || (ps.type[j] == w && ps.type[i] == st);
+        if (wallAndBody && (all[i] - q).norm() >= 0.25 * 0.01)
+          ++seam;
+        else
+          ++overlaps;
       });
+    std::printf("  pairs of entries closer than dx/2: %zu at a body's seam with a wall, %zu others\n",
+                seam / 2, overlaps / 2);
     EXPECT_EQ(overlaps, 0u);
+  }
+}
+
+TEST(ShapeWall, BodyThroughTheBedLeavesNoHoleAtItsFoot) {
+  // verticalCylinder3D's cylinder (radius 0.23 m, dx 0.05) going down through the bed of a
+  // 1.2 m tank: the largest empty ball centred in the bed's layers (z = -dx/2, -dx, -3dx/2) near
+  // the cylinder, against the bed's own (0.707 dx at the centre of a lattice cell). Measured:
+  // 0.72 / 0.74 / 0.73 dx; 0.90 / 0.79 / 0.82 dx when a body removed every earlier particle
+  // inside it (the bed's ragged cut 1.4 dx from the cylinder's outer layer on the axes), through
+  // which densityFromPressure walls let the still water out (bin/validate cylinderSeam).
+  const double dx = 0.05, R = 0.23;
+  auto r = buildFrom(
+      "dimension 3; dx 0.05; geometry { tank { type box; role wall; min (0 0 0); max (1.2 1.2 0.8);"
+      " open (zMax); } pile { type cylinder; role structure; point1 (0.6 0.6 -0.15); point2 (0.6 0.6 0.8);"
+      " radius 0.23; } water { type box; role fluid; min (0 0 0); max (1.2 1.2 0.5); } }");
+  const std::vector<Vec3> b = boundary(r.particles);
+  Grid g(b, dx);
+  for (double z : {-0.5 * dx, -dx, -1.5 * dx}) {
+    double worst = 0;
+    for (int i = 0; i < 2000; ++i)
+      for (int k = 0; k <= 40; ++k) {
+        const double t = 2 * std::numbers::pi * i / 2000, rr = R - dx + 3 * dx * k / 40;
+        const Vec3 p(0.6 + rr * std::cos(t), 0.6 + rr * std::sin(t), z);
+        double d = dx;
+        g.forNear(p, [&](std::size_t, const Vec3& q) { d = std::min(d, (p - q).norm()); });
+        worst = std::max(worst, d);
+      }
+    std::printf("  z = %.3f: largest empty ball at the foot %.3f dx\n", z, worst / dx);
+    EXPECT_LT(worst, 0.76 * dx) << "z = " << z;
   }
 }
 
