@@ -19,7 +19,7 @@ depth integral, rho g tanh(kd)/k, over the cylinder's faces, each taking the eta
 cell extrapolated to the face. The moment's depth profile is the same at every point, so in this
 theory the moment's ratio to MacCamy & Fuchs equals the force's.
 
-    linearBasin.py [--width 5] [--h 0.02] [--end 13] [--case DIR --window 9 13] [--harmonic] [--surface] [--gauges]
+    linearBasin.py [--width 5] [--h 0.02] [--end 13] [--case DIR --window 9 13] [--harmonic] [--surface] [--gauges] [--probes]
 prints the force per wave period against MacCamy & Fuchs and, with --case, a run's force
 (postProcessing/cylinder) against both (the window's figure always as cylinderForce.py takes it:
 half the mean range). --surface also compares the rise and fall of the water
@@ -27,7 +27,9 @@ beside the cylinder: in the run's time folders within the window, the mean heigh
 highest fluid particles in sectors (+-20 degrees) in front of, beside and behind the cylinder, at
 its face (r 0.23-0.30 m) and further out; half its range over those instants against the
 theory's eta sampled at the same instants (the sectors' mid radius). --gauges: the wave height
-per period at the run's surfaceElevation gauges against the theory's at the same points."""
+per period at the run's surfaceElevation gauges against the theory's at the same points.
+--probes: the pressure amplitude per period at the run's facePressure probes against the
+theory's, rho g eta cosh(k z)/cosh(k d) (the one propagating mode, z above the bed)."""
 import argparse
 import json
 import math
@@ -162,12 +164,15 @@ def main():
     ap.add_argument("--surface", action="store_true", help="with --case: the water's rise and fall beside the cylinder")
     ap.add_argument("--gauges", action="store_true",
                     help="with --case: the wave height per period at the run's surfaceElevation gauges against the theory's")
+    ap.add_argument("--probes", action="store_true",
+                    help="with --case: the pressure amplitude per period at the run's facePressure probes against the "
+                         "theory's rho g eta cosh(k z)/cosh(k d)")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     F0, _, _ = cylinderForce.ppp.maccamy_fuchs(a.H, a.T, a.d, a.a)
     pts = [(name, ring, 6.6 + 0.5 * sum(ring) * math.cos(s0), a.width / 2 + 0.5 * sum(ring) * math.sin(s0))
            for name, s0 in SECTORS for ring in RINGS]
-    run, gauges = None, []
+    run, gauges, probes = None, [], []
     if a.case:
         path = latest(a.case, "cylinder", "force.dat")
         if path is None:
@@ -183,8 +188,17 @@ def main():
             g = np.loadtxt(gpath, comments="#", ndmin=2)
             # the run's gauges about its cylinder (6.6, 2.5), the theory's about its basin's centre line
             gauges = [(x, y - 2.5 + a.width / 2) for x, y in gauge_points(gpath)]
+        if a.probes:
+            ppath = latest(a.case, "facePressure", "p.dat")
+            if ppath is None:
+                sys.exit("linearBasin.py: --probes: %s has no postProcessing/facePressure/*/p.dat (the tutorial's probes "
+                         "object 'facePressure')" % a.case)
+            pr = np.loadtxt(ppath, comments="#", ndmin=2)
+            probes = [tuple(float(v) for v in l.split("(")[1].split(")")[0].split()) for l in open(ppath)
+                      if l.startswith("# Probe")]
     t, F, E = simulate(H=a.H, T=a.T, d=a.d, a=a.a, h=a.h, width=a.width, end=a.end,
-                       gauges=[(x, y) for _, _, x, y in pts] + gauges)
+                       gauges=[(x, y) for _, _, x, y in pts] + gauges +
+                       [(x, y - 2.5 + a.width / 2) for x, y, _ in probes])
     print("linear theory of the basin: %g m wide, h = %g m, H = %g m, T = %g s; MacCamy & Fuchs F0 = %.3f N"
           % (a.width, a.h, a.H, a.T, F0))
     print("  period [s]    theory/F0" + ("    run/F0   run/theory" if run else "") +
@@ -225,6 +239,23 @@ def main():
             print("  %5.1f-%5.1f " % (t0, t0 + a.T) + "".join(
                 "    %4.2f / %4.2f" % (np.ptp(g[sr, 1 + k]) / a.H, np.ptp(E[st, len(pts) + k]) / a.H)
                 for k in range(len(gauges))))
+    if probes:
+        _, k, _, _ = waves(a.T, a.d)
+        print("the pressure amplitude over rho g H/2 at the run's probes, per period (run / theory)")
+        print("  period [s]  " + "".join(" (%4.2f %4.2f %4.2f)" % p for p in probes))
+        e0 = len(pts) + len(gauges)
+        for t0, _ in periods(t, F, a.first, a.T):
+            if pr[-1, 0] < t0 + a.T - 1e-9:
+                break
+            sr, st = (pr[:, 0] >= t0) & (pr[:, 0] < t0 + a.T), (t >= t0) & (t < t0 + a.T)
+            # linear theory: p' = rho g eta cosh(k z)/cosh(k d), z above the bed
+            cells = []
+            for j, (_, _, z) in enumerate(probes):
+                ra = 0.5 * np.ptp(pr[sr, 1 + j]) / (1000 * 9.81 * a.H / 2)
+                ta = 0.5 * np.ptp(E[st, e0 + j]) * math.cosh(k * z) / math.cosh(k * a.d) / (a.H / 2)
+                cells.append("   %5.2f / %5.2f" % (ra, ta))
+                res.setdefault("probe%d" % j, []).append(ra / ta)
+            print("  %5.1f-%5.1f " % (t0, t0 + a.T) + "".join(cells))
     if a.json:
         with open(a.json, "w") as out:
             json.dump(res, out, indent=1)
