@@ -29,7 +29,9 @@ its face (r 0.23-0.30 m) and further out; half its range over those instants aga
 theory's eta sampled at the same instants (the sectors' mid radius). --gauges: the wave height
 per period at the run's surfaceElevation gauges against the theory's at the same points.
 --probes: the pressure amplitude per period at the run's facePressure probes against the
-theory's, rho g eta cosh(k z)/cosh(k d) (the one propagating mode, z above the bed)."""
+theory's, rho g eta cosh(k z)/cosh(k d) (the one propagating mode, z above the bed); for probes
+sampled only at the time folders (`postProcess -func facePressure` on a run made before the
+tutorial had them) a sinusoid at the wave's frequency fitted over --window instead."""
 import argparse
 import json
 import math
@@ -240,19 +242,36 @@ def main():
                 "    %4.2f / %4.2f" % (np.ptp(g[sr, 1 + k]) / a.H, np.ptp(E[st, len(pts) + k]) / a.H)
                 for k in range(len(gauges))))
     if probes:
-        _, k, _, _ = waves(a.T, a.d)
+        w, k, _, _ = waves(a.T, a.d)
+        e0 = len(pts) + len(gauges)
+        depth = [math.cosh(k * z) / math.cosh(k * a.d) for _, _, z in probes]
+        if np.median(np.diff(pr[:, 0])) > a.T / 4:
+            # sampled at the time folders (postProcess -func facePressure): a sinusoid at the wave's
+            # frequency fitted over the window, to the run and to the theory at the same instants
+            s = (pr[:, 0] >= a.window[0] - 1e-9) & (pr[:, 0] <= a.window[1] + 1e-9)
+            ts = pr[s, 0]
+            M = np.c_[np.cos(w * ts), np.sin(w * ts), np.ones_like(ts)]
+            fit = lambda v: float(np.hypot(*np.linalg.lstsq(M, v, rcond=None)[0][:2]))
+            print("the pressure amplitude over rho g H/2 at the run's probes, a sinusoid fitted over %g-%g s to "
+                  "%d samples (run / theory)" % (*a.window, len(ts)))
+            for j, p in enumerate(probes):
+                ra = fit(pr[s, 1 + j]) / (1000 * 9.81 * a.H / 2)
+                ta = fit(np.interp(ts, t, E[:, e0 + j])) * depth[j] / (a.H / 2)
+                res["probe%d" % j] = ra / ta
+                print("  (%4.2f %4.2f %4.2f)   %5.2f / %5.2f = %.2f" % (*p, ra, ta, ra / ta))
+            probes = []
+    if probes:
         print("the pressure amplitude over rho g H/2 at the run's probes, per period (run / theory)")
         print("  period [s]  " + "".join(" (%4.2f %4.2f %4.2f)" % p for p in probes))
-        e0 = len(pts) + len(gauges)
         for t0, _ in periods(t, F, a.first, a.T):
             if pr[-1, 0] < t0 + a.T - 1e-9:
                 break
             sr, st = (pr[:, 0] >= t0) & (pr[:, 0] < t0 + a.T), (t >= t0) & (t < t0 + a.T)
             # linear theory: p' = rho g eta cosh(k z)/cosh(k d), z above the bed
             cells = []
-            for j, (_, _, z) in enumerate(probes):
+            for j in range(len(probes)):
                 ra = 0.5 * np.ptp(pr[sr, 1 + j]) / (1000 * 9.81 * a.H / 2)
-                ta = 0.5 * np.ptp(E[st, e0 + j]) * math.cosh(k * z) / math.cosh(k * a.d) / (a.H / 2)
+                ta = 0.5 * np.ptp(E[st, e0 + j]) * depth[j] / (a.H / 2)
                 cells.append("   %5.2f / %5.2f" % (ra, ta))
                 res.setdefault("probe%d" % j, []).append(ra / ta)
             print("  %5.1f-%5.1f " % (t0, t0 + a.T) + "".join(cells))
