@@ -357,6 +357,7 @@ levelRuns() {  # LEVEL: the level's runs
       cylinderWalls=dfp cylinderCases 0.05 0.4 A
       cylinderFoot=onBed cylinderWalls=dfp cylinderCases 0.05 0.4 A
       cylinderHalf 0.05 0.4 dfp A
+      cylinderCases 0.035 0.4 A
       cylinderHalf 0.05 0.4 paper A
       breakwaterCases 0.027778 0.4 dfp
       breakwaterCases 0.02
