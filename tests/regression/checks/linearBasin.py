@@ -143,10 +143,19 @@ def surface(case, window, xc=6.6, yc=2.5):
     return out
 
 
-def gauge_points(path):
-    """The (x, y) of each gauge in a surfaceElevation.dat header ("# Gauge k (x y)")."""
-    return [tuple(float(v) for v in l.split("(")[1].split(")")[0].split()[:2]) for l in open(path)
-            if l.startswith("# Gauge")]
+def locations(path, label="Gauge"):
+    """The coordinates of each location in a probes-layout header ("# Gauge k (x y)", "# Probe k (x y z)")."""
+    return [tuple(float(v) for v in l.split("(")[1].split(")")[0].split()) for l in open(path)
+            if l.startswith("# " + label)]
+
+
+def record(case, obj, name, option, what):
+    """The path of a run's postProcessing/OBJ/<time>/NAME, or exit naming what is missing."""
+    path = latest(case, obj, name)
+    if path is None:
+        sys.exit("linearBasin.py: %s%s has no postProcessing/%s/*/%s (the tutorial's %s)"
+                 % (option, case, obj, name, what))
+    return path
 
 
 def main():
@@ -176,28 +185,17 @@ def main():
            for name, s0 in SECTORS for ring in RINGS]
     run, gauges, probes = None, [], []
     if a.case:
-        path = latest(a.case, "cylinder", "force.dat")
-        if path is None:
-            sys.exit("linearBasin.py: %s has no postProcessing/cylinder/*/force.dat (the tutorial's forces object "
-                     "'cylinder')" % a.case)
-        f = np.loadtxt(path, comments="#", ndmin=2)
+        f = np.loadtxt(record(a.case, "cylinder", "force.dat", "", "forces object 'cylinder'"), comments="#", ndmin=2)
         run = (f[:, 0], f[:, 1])
         if a.gauges:
-            gpath = latest(a.case, "surfaceElevation", "surfaceElevation.dat")
-            if gpath is None:
-                sys.exit("linearBasin.py: --gauges: %s has no postProcessing/surfaceElevation/*/surfaceElevation.dat"
-                         % a.case)
+            gpath = record(a.case, "surfaceElevation", "surfaceElevation.dat", "--gauges: ", "surfaceElevation object")
             g = np.loadtxt(gpath, comments="#", ndmin=2)
             # the run's gauges about its cylinder (6.6, 2.5), the theory's about its basin's centre line
-            gauges = [(x, y - 2.5 + a.width / 2) for x, y in gauge_points(gpath)]
+            gauges = [(x, y - 2.5 + a.width / 2) for x, y in locations(gpath)]
         if a.probes:
-            ppath = latest(a.case, "facePressure", "p.dat")
-            if ppath is None:
-                sys.exit("linearBasin.py: --probes: %s has no postProcessing/facePressure/*/p.dat (the tutorial's probes "
-                         "object 'facePressure')" % a.case)
+            ppath = record(a.case, "facePressure", "p.dat", "--probes: ", "probes object 'facePressure'")
             pr = np.loadtxt(ppath, comments="#", ndmin=2)
-            probes = [tuple(float(v) for v in l.split("(")[1].split(")")[0].split()) for l in open(ppath)
-                      if l.startswith("# Probe")]
+            probes = locations(ppath, "Probe")
     t, F, E = simulate(H=a.H, T=a.T, d=a.d, a=a.a, h=a.h, width=a.width, end=a.end,
                        gauges=[(x, y) for _, _, x, y in pts] + gauges +
                        [(x, y - 2.5 + a.width / 2) for x, y, _ in probes])
