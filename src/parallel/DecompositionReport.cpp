@@ -6,6 +6,7 @@
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
 #include "parallel/ParticlePacking.hpp"
+#include "sph/SchemeSettings.hpp"
 
 namespace sph {
 
@@ -20,10 +21,15 @@ std::vector<int> ownersOf(const ParticleStore& ps, const Subdomains& sub) {
 }
 
 double haloWidthEstimate(const CaseDirectory& cd, const ParticleStore& ps) {
-  double skin = 0.1;  // SchemeSettings' default fraction of 2h
+  const SchemeSettings defaults;
+  double skin = defaults.neighbourSkin, hCoef = defaults.hCoef;
   const auto f = cd.constant("sphProperties");
-  if (std::filesystem::exists(f)) skin = Dictionary::read(f).getScalarOr("neighbourSkin", skin);
-  const double h = ps.h > 0 ? ps.h : 1.5 * ps.dx;
+  if (std::filesystem::exists(f)) {
+    const Dictionary d = Dictionary::read(f);
+    skin = d.getScalarOr("neighbourSkin", skin);
+    hCoef = d.getScalarOr("hCoef", hCoef);
+  }
+  const double h = ps.dx > 0 ? hCoef * ps.dx : ps.h;  // the solver: h = hCoef dx (sphProperties)
   return 2 * h * (1 + skin);
 }
 

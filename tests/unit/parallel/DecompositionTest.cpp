@@ -12,6 +12,7 @@
 #include "parallel/ParticlePacking.hpp"
 #include "parallel/Subdomains.hpp"
 #include "sph/CellList.hpp"
+#include "sph/Scheme.hpp"
 
 namespace sph {
 namespace {
@@ -122,6 +123,24 @@ TEST(Decomposition, SlabDirectionCutsAcrossTheChosenAxis) {
   flat.dimension = 2;
   EXPECT_THROW(decompose(dict("numberOfSubdomains 2; method slab; direction y;"), flat, 2, Communicator{}),
                FatalError);
+}
+
+// decomposeCase reports the halo the solver will use: sphProperties' hCoef and neighbourSkin,
+// else the scheme's defaults, whatever h the particle file carries.
+TEST(DecompositionReport, HaloWidthIsTheSolvers) {
+  test::TempCase tc;
+  const CaseDirectory cd(tc.dir());
+  ParticleStore ps = block(2, 2, 2, 0.01);
+  ps.h = 0.015;
+  SchemeSettings s;
+  s.dimension = 3;
+  s.dx = 0.01;
+  s.c0 = 10;
+  EXPECT_DOUBLE_EQ(haloWidthEstimate(cd, ps), Scheme::create(s)->haloWidth());  // no sphProperties
+  tc.write("constant/sphProperties", "hCoef 2;\nneighbourSkin 0.2;\n");
+  s.hCoef = 2;
+  s.neighbourSkin = 0.2;
+  EXPECT_DOUBLE_EQ(haloWidthEstimate(cd, ps), Scheme::create(s)->haloWidth());
 }
 
 TEST(Decomposition, UnknownMethodListsValid) {
