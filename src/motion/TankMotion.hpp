@@ -32,6 +32,11 @@ class TankMotion : public ForceTerm {
   virtual std::string describe() const = 0;
   // Adds -a_tank(t) to every owned fluid particle's acceleration.
   void add(const ParticleStore& ps, const CellList& cells, Rates& rates, double t) override;
+  Vec3 frameAcceleration(double t) const override {
+    Vec3 a = acceleration(t);
+    if (dimension_ == 2) a.y() = 0;
+    return a;
+  }
   // The motion of `tankMotion` in constant/motionProperties (dimension 2: x-z plane).
   static std::unique_ptr<TankMotion> read(const Dictionary& motionProperties, int dimension);
 

@@ -62,6 +62,12 @@ class ForceModel {
   // decomposition, ghosts' boundary pressures come from their owners (halo, between passes).
   virtual ForceStats compute(ParticleStore& ps, const CellList& cells, Rates& rates,
                              GhostExchange* halo = nullptr) = 0;
+  // A moving frame's acceleration a for the next compute(): hydrostatic extrapolations use the
+  // body force g - a there (the fluid's acceleration still gets g; the frame's term adds -a).
+  void setFrameAcceleration(const std::array<double, 3>& a) { frameAccel_ = a; }
+
+ protected:
+  std::array<double, 3> frameAccel_{0, 0, 0};
 };
 
 }  // namespace sph

@@ -240,7 +240,9 @@ class Interactions final : public ForceModel {
     real* pNew = pNew_.data();  // boundary pressures, copied to p after the pass (no race)
     real* drho = rates.drho.data();
     real *ax = rates.ax.data(), *ay = rates.ay.data(), *az = rates.az.data();
-    const T gx = T(prm_.g[0]), gy = T(prm_.g[1]), gz = T(prm_.g[2]);
+    // Eq. 13's body force: g - a in a moving frame.
+    const T gx = T(prm_.g[0] - frameAccel_[0]), gy = T(prm_.g[1] - frameAccel_[1]),
+            gz = T(prm_.g[2] - frameAccel_[2]);
     const T eta2 = T(0.01 * prm_.h * prm_.h), sup2 = T(4 * prm_.h * prm_.h);
     const auto ker = ker_;
     double maxMu = 0;
@@ -502,7 +504,8 @@ class Interactions final : public ForceModel {
     real* drho = rates.drho.data();
     real *ax = rates.ax.data(), *ay = rates.ay.data(), *az = rates.az.data();
     const double g[3] = {prm_.g[0], prm_.g[1], prm_.g[2]};
-    const T gx = T(g[0]), gy = T(g[1]), gz = T(g[2]);
+    // Hydrostatic density (Fourtakas): along the body force g - a in a moving frame.
+    const T gx = T(g[0] - frameAccel_[0]), gy = T(g[1] - frameAccel_[1]), gz = T(g[2] - frameAccel_[2]);
     const T eta2 = T(0.01 * prm_.h * prm_.h), sup2 = T(4 * prm_.h * prm_.h);
     const auto ker = ker_;
     const auto visc = visc_;

@@ -135,6 +135,9 @@ ForceStats Scheme::evaluateForces(ParticleStore& ps, double t) {
   }
   const double commBefore = halo_ ? halo_->seconds() : 0;
   const auto t0 = Clock::now();
+  Vec3 frame = Vec3::Zero();
+  for (ForceTerm* term : terms_) frame += term->frameAcceleration(t);
+  forces_->setFrameAcceleration({frame.x(), frame.y(), frame.z()});
   const ForceStats st = forces_->compute(ps, cells_, rates_, halo_);
   for (ForceTerm* term : terms_) term->add(ps, cells_, rates_, t);
   const double comm = halo_ ? halo_->seconds() - commBefore : 0;
