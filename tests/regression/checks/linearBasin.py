@@ -19,7 +19,7 @@ depth integral, rho g tanh(kd)/k, over the cylinder's faces, each taking the eta
 cell extrapolated to the face. The moment's depth profile is the same at every point, so in this
 theory the moment's ratio to MacCamy & Fuchs equals the force's.
 
-    linearBasin.py [--width 5] [--h 0.02] [--end 13] [--case DIR --window 9 13] [--harmonic] [--surface] [--gauges] [--probes]
+    linearBasin.py [--width 5] [--h 0.02] [--end 13] [--case DIR --window 9 13] [--harmonic] [--surface] [--gauges] [--probes] [--phase]
 prints the force per wave period against MacCamy & Fuchs and, with --case, a run's force
 (postProcessing/cylinder) against both (the window's figure always as cylinderForce.py takes it:
 half the mean range). --surface also compares the rise and fall of the water
@@ -31,7 +31,10 @@ per period at the run's surfaceElevation gauges against the theory's at the same
 --probes: the pressure amplitude per period at the run's facePressure probes against the
 theory's, rho g eta cosh(k z)/cosh(k d) (the one propagating mode, z above the bed); for probes
 sampled only at the time folders (`postProcess -func facePressure` on a run made before the
-tutorial had them) a sinusoid at the wave's frequency fitted over --window instead."""
+tutorial had them) a sinusoid at the wave's frequency fitted over --window instead. --phase: the
+run's force as a complex ratio to the theory's (sinusoids at the wave's frequency fitted over
+--window), the difference between the run's and the theory's wave phase at the first gauge taken
+out: its part in phase with the theory's force and its part 90 degrees ahead."""
 import argparse
 import json
 import math
@@ -178,6 +181,9 @@ def main():
     ap.add_argument("--probes", action="store_true",
                     help="with --case: the pressure amplitude per period at the run's facePressure probes against the "
                          "theory's rho g eta cosh(k z)/cosh(k d)")
+    ap.add_argument("--phase", action="store_true",
+                    help="with --case: the force's parts in phase and 90 degrees ahead of the theory's, the wave's "
+                         "phase at the first gauge taken out")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     F0, _, _ = cylinderForce.ppp.maccamy_fuchs(a.H, a.T, a.d, a.a)
@@ -187,7 +193,7 @@ def main():
     if a.case:
         f = np.loadtxt(record(a.case, "cylinder", "force.dat", "", "forces object 'cylinder'"), comments="#", ndmin=2)
         run = (f[:, 0], f[:, 1])
-        if a.gauges:
+        if a.gauges or a.phase:
             gpath = record(a.case, "surfaceElevation", "surfaceElevation.dat", "--gauges: ", "surfaceElevation object")
             g = np.loadtxt(gpath, comments="#", ndmin=2)
             # the run's gauges about its cylinder (6.6, 2.5), the theory's about its basin's centre line
@@ -229,7 +235,22 @@ def main():
             ra, ta = 0.5 * np.ptp(zs), 0.5 * np.ptp(np.interp(ts, t, E[:, k]))
             print("  %-6s  %.2f-%.2f   %.4f   %.4f   %.3f" % (name, *ring, ra, ta, ra / ta))
             res["surface_%s_%g" % (name, ring[0])] = ra / ta
-    if gauges:
+    if a.phase and gauges:
+        w = 2 * math.pi / a.T
+
+        def phasor(ts, v):  # v ~ Re(c exp(i w t)) over the window
+            m = (ts >= a.window[0]) & (ts <= a.window[1])
+            c = np.linalg.lstsq(np.c_[np.cos(w * ts[m]), np.sin(w * ts[m]), np.ones(m.sum())], v[m], rcond=None)[0]
+            return complex(c[0], -c[1])
+
+        wave = phasor(g[:, 0], g[:, 1]) / phasor(t, E[:, len(pts)])
+        force = phasor(run[0], run[1]) / phasor(t, F) / (wave / abs(wave))
+        print("force against the theory's, %g-%g s, the wave's phase at gauge (%.2f %.2f) taken out (%+.1f deg, height "
+              "ratio %.3f): in phase %.3f, 90 degrees ahead %+.3f (%+.1f deg)"
+              % (*a.window, gauges[0][0], gauges[0][1] + 2.5 - a.width / 2, math.degrees(np.angle(wave)), abs(wave),
+                 force.real, force.imag, math.degrees(np.angle(force))))
+        res.update(forceInPhase=force.real, forceQuadrature=force.imag)
+    if gauges and a.gauges:
         print("the wave height over H at the run's gauges, per period (run / theory)")
         print("  period [s]  " + "".join("  (%5.2f %5.2f)" % (x, y + 2.5 - a.width / 2) for x, y in gauges))
         for t0, _ in periods(t, F, a.first, a.T):
