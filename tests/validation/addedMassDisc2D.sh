@@ -9,8 +9,8 @@
 #   tests/validation/addedMassDisc2D.sh DIR A_OVER_DX [paper|dfp]
 # Measured in session 17 (a/dx 4.6 as case A; 1 thread, about 4 min): the paper's walls
 # Ca 1.35, velocity part -1.44; dfp Ca 0.63, -1.02; before the tank-frame fix of Eq. 13,
-# a/dx 4.6: 1.28, -1.36, a/dx 6.6 (16 min): 1.24, -1.32. Not a check yet: the velocity part
-# is not understood.
+# a/dx 4.6: 1.28, -1.36, a/dx 6.6 (16 min): 1.24, -1.32; rampTime 3 s fitted over 4-7 s:
+# 1.11, -1.43. Not a check yet: the velocity part is not understood, Ca moves with the window.
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$1 aOverDx=$2 walls=${3:-paper}
