@@ -104,6 +104,12 @@ def simulate(H=0.06, T=1.2, d=0.5, a=0.23, h=0.02, width=5.0, length=12.0, x0=0.
     return t, F, E
 
 
+def sinusoid(ts, v, w):
+    """Least squares v ~ c0 cos(w t) + c1 sin(w t) + mean: (c0, c1)."""
+    c = np.linalg.lstsq(np.c_[np.cos(w * ts), np.sin(w * ts), np.ones_like(ts)], v, rcond=None)[0]
+    return c[0], c[1]
+
+
 def periods(t, v, start, T, harmonic=False):
     """Each whole period from start: [(t0, amplitude)], the amplitude half the range, or with
     harmonic that of the first harmonic (a least-squares fit of the mean and the first two
@@ -240,8 +246,8 @@ def main():
 
         def phasor(ts, v):  # v ~ Re(c exp(i w t)) over the window
             m = (ts >= a.window[0]) & (ts <= a.window[1])
-            c = np.linalg.lstsq(np.c_[np.cos(w * ts[m]), np.sin(w * ts[m]), np.ones(m.sum())], v[m], rcond=None)[0]
-            return complex(c[0], -c[1])
+            c0, c1 = sinusoid(ts[m], v[m], w)
+            return complex(c0, -c1)
 
         wave = phasor(g[:, 0], g[:, 1]) / phasor(t, E[:, len(pts)])
         force = phasor(run[0], run[1]) / phasor(t, F) / (wave / abs(wave))
@@ -269,8 +275,7 @@ def main():
             # frequency fitted over the window, to the run and to the theory at the same instants
             s = (pr[:, 0] >= a.window[0] - 1e-9) & (pr[:, 0] <= a.window[1] + 1e-9)
             ts = pr[s, 0]
-            M = np.c_[np.cos(w * ts), np.sin(w * ts), np.ones_like(ts)]
-            fit = lambda v: float(np.hypot(*np.linalg.lstsq(M, v, rcond=None)[0][:2]))
+            fit = lambda v: float(np.hypot(*sinusoid(ts, v, w)))
             print("the pressure amplitude over rho g H/2 at the run's probes, a sinusoid fitted over %g-%g s to "
                   "%d samples (run / theory)" % (*a.window, len(ts)))
             for j, p in enumerate(probes):
