@@ -19,7 +19,7 @@ depth integral, rho g tanh(kd)/k, over the cylinder's faces, each taking the eta
 cell extrapolated to the face. The moment's depth profile is the same at every point, so in this
 theory the moment's ratio to MacCamy & Fuchs equals the force's.
 
-    linearBasin.py [--width 5] [--h 0.02] [--end 13] [--case DIR --window 9 13] [--harmonic] [--surface] [--gauges] [--probes] [--phase]
+    linearBasin.py [--width 5] [--length 12] [--centre 6.6 2.5] [--sponge 9] [--h 0.02] [--end 13] [--case DIR --window 9 13] [--harmonic] [--surface] [--gauges] [--probes] [--phase]
 prints the force per wave period against MacCamy & Fuchs and, with --case, a run's force
 (postProcessing/cylinder) against both (the window's figure always as cylinderForce.py takes it:
 half the mean range). --surface also compares the rise and fall of the water
@@ -175,6 +175,10 @@ def main():
     ap.add_argument("--a", type=float, default=0.23)
     ap.add_argument("--h", type=float, default=0.02, help="grid spacing [m]")
     ap.add_argument("--width", type=float, default=5.0, help="the basin's width [m] (the paper's 5 m)")
+    ap.add_argument("--length", type=float, default=12.0, help="the basin's length [m] (the paddle's face at 0.2 m)")
+    ap.add_argument("--centre", type=float, nargs=2, default=(6.6, 2.5),
+                    help="the cylinder's axis (x, y) in the run [m]; the theory puts it on its centre line")
+    ap.add_argument("--sponge", type=float, default=9.0, help="where the sponge starts [m] (it ends at --length)")
     ap.add_argument("--end", type=float, default=13.0)
     ap.add_argument("--first", type=float, default=7.8, help="the first period tabulated starts here [s]")
     ap.add_argument("--case", default=None, help="a verticalCylinder3D run: its force against this theory")
@@ -193,7 +197,8 @@ def main():
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     F0, _, _ = cylinderForce.ppp.maccamy_fuchs(a.H, a.T, a.d, a.a)
-    pts = [(name, ring, 6.6 + 0.5 * sum(ring) * math.cos(s0), a.width / 2 + 0.5 * sum(ring) * math.sin(s0))
+    xc, yc = a.centre
+    pts = [(name, ring, xc + 0.5 * sum(ring) * math.cos(s0), a.width / 2 + 0.5 * sum(ring) * math.sin(s0))
            for name, s0 in SECTORS for ring in RINGS]
     run, gauges, probes = None, [], []
     if a.case:
@@ -202,15 +207,15 @@ def main():
         if a.gauges or a.phase:
             gpath = record(a.case, "surfaceElevation", "surfaceElevation.dat", "--gauges: ", "surfaceElevation object")
             g = np.loadtxt(gpath, comments="#", ndmin=2)
-            # the run's gauges about its cylinder (6.6, 2.5), the theory's about its basin's centre line
-            gauges = [(x, y - 2.5 + a.width / 2) for x, y in locations(gpath)]
+            # the run's gauges about its cylinder (xc, yc), the theory's about its basin's centre line
+            gauges = [(x, y - yc + a.width / 2) for x, y in locations(gpath)]
         if a.probes:
             ppath = record(a.case, "facePressure", "p.dat", "--probes: ", "probes object 'facePressure'")
             pr = np.loadtxt(ppath, comments="#", ndmin=2)
             probes = locations(ppath, "Probe")
-    t, F, E = simulate(H=a.H, T=a.T, d=a.d, a=a.a, h=a.h, width=a.width, end=a.end,
-                       gauges=[(x, y) for _, _, x, y in pts] + gauges +
-                       [(x, y - 2.5 + a.width / 2) for x, y, _ in probes])
+    t, F, E = simulate(H=a.H, T=a.T, d=a.d, a=a.a, h=a.h, width=a.width, length=a.length, centre=(xc, None),
+                       sponge=a.sponge, end=a.end, gauges=[(x, y) for _, _, x, y in pts] + gauges +
+                       [(x, y - yc + a.width / 2) for x, y, _ in probes])
     print("linear theory of the basin: %g m wide, h = %g m, H = %g m, T = %g s; MacCamy & Fuchs F0 = %.3f N"
           % (a.width, a.h, a.H, a.T, F0))
     print("  period [s]    theory/F0" + ("    run/F0   run/theory" if run else "") +
@@ -235,7 +240,7 @@ def main():
     if a.case and a.surface:
         print("the water beside the cylinder, %g-%g s: half the range over the run's time folders [m]" % tuple(a.window))
         print("  sector  ring [m]     run    theory  run/theory")
-        runs = surface(a.case, a.window)
+        runs = surface(a.case, a.window, xc, yc)
         for k, (name, ring, _, _) in enumerate(pts):
             ts, zs = runs[(name, ring)]
             ra, ta = 0.5 * np.ptp(zs), 0.5 * np.ptp(np.interp(ts, t, E[:, k]))
@@ -253,12 +258,12 @@ def main():
         force = phasor(run[0], run[1]) / phasor(t, F) / (wave / abs(wave))
         print("force against the theory's, %g-%g s, the wave's phase at gauge (%.2f %.2f) taken out (%+.1f deg, height "
               "ratio %.3f): in phase %.3f, 90 degrees ahead %+.3f (%+.1f deg)"
-              % (*a.window, gauges[0][0], gauges[0][1] + 2.5 - a.width / 2, math.degrees(np.angle(wave)), abs(wave),
+              % (*a.window, gauges[0][0], gauges[0][1] + yc - a.width / 2, math.degrees(np.angle(wave)), abs(wave),
                  force.real, force.imag, math.degrees(np.angle(force))))
         res.update(forceInPhase=force.real, forceQuadrature=force.imag)
     if gauges and a.gauges:
         print("the wave height over H at the run's gauges, per period (run / theory)")
-        print("  period [s]  " + "".join("  (%5.2f %5.2f)" % (x, y + 2.5 - a.width / 2) for x, y in gauges))
+        print("  period [s]  " + "".join("  (%5.2f %5.2f)" % (x, y + yc - a.width / 2) for x, y in gauges))
         for t0, _ in periods(t, F, a.first, a.T):
             if g[-1, 0] < t0 + a.T - 1e-9:
                 break
