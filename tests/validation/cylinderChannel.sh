@@ -1,0 +1,41 @@
+#!/bin/bash
+# The §6 cylinder in a short, narrow channel: a sandbox for case A's force at about a quarter of
+# the full basin's particles (docs/validation.md, session 18). The tutorial verticalCylinder3D
+# with the basin 8 m x 1.5 m instead of 12 m x 5 m: the cylinder (a = 0.23 m) at x = 3.6 m on the
+# centre line y = 0.75 m, the sponge over 5-8 m, case A's wave (H 6 cm, T 1.2 s, d 0.5 m), 9.6 s.
+# The walls 0.52 m from the cylinder's sides change its force from MacCamy & Fuchs's; the
+# reference is the linear theory of this channel (linearBasin.py with its geometry), over the
+# window 6-9.6 s: after the ramped train has reached the cylinder and before its reflection can
+# come back from the paddle. With the cylinder centred, the side walls are the symmetry planes of
+# a row of cylinders 1.5 m apart, so no transverse mode is excited below 2 pi / 1.5 m^-1 > k.
+#   tests/validation/cylinderChannel.sh DIR DX [paper|dfp]
+# Prints linearBasin.py's tables: the force per period and over the window, the gauges, probes.
+set -eu
+root=$(cd "$(dirname "$0")/../.." && pwd)
+dir=$1 dx=$2 walls=${3:-paper}
+. "$root/etc/bashrc"
+PY=${PY:-/usr/bin/python3}
+rm -rf "$dir"
+cp -r "$root/tutorials/verticalCylinder3D" "$dir"
+cd "$dir"
+rm -f Allrun Allclean
+f=system/setupDict
+sed -i "s/^dx .*/dx          $dx;/; s/(12.1  5.1  1.5)/(8.1 1.6 1.5)/; s/(12 5 0.8)/(8 1.5 0.8)/; s/(0.2 5 0.8)/(0.2 1.5 0.8)/" $f
+sed -i 's/(12 5 $depth)/(8 1.5 $depth)/; s/(6.6 2.5 -0.15)/(3.6 0.75 -0.15)/; s/(6.6 2.5 0.8)/(3.6 0.75 0.8)/' $f
+sed -i 's/x0              9;/x0              5;/' constant/waveProperties
+c=system/controlDict
+sed -i 's/^endTime .*/endTime         9.6;/; s/(6.6 2.5 0)/(3.6 0.75 0)/' $c
+sed -i 's/((4 2.5) (6.0 2.5) (6.35 2.5) (6.85 2.5) (6.6 2.25) (6.6 0.5))/((2 0.75) (3.0 0.75) (3.35 0.75) (3.85 0.75) (3.6 0.5) (3.6 0.1))/' $c
+sed -i 's/(6.35 2.5 /(3.35 0.75 /g; s/(6.6 2.25 /(3.6 0.5 /g; s/(6.85 2.5 /(3.85 0.75 /g' $c
+if [ "$walls" = dfp ]; then
+  sed -i 's/^\(    beta  *[0-9.]*;\)/\1\n    densityFromPressure yes;/' constant/sphProperties
+fi
+grep -q "x0              5;" constant/waveProperties && grep -q "(8 1.5 0.8)" $f && grep -q "(3.6 0.75 0)" $c && grep -q "(3.85 0.75 0.4)" $c || {
+  echo "cylinderChannel.sh: the tutorial's dictionaries changed; update the edits" >&2
+  exit 1
+}
+setupCase > log.setupCase 2>&1
+wcsphSolver > log.wcsphSolver 2>&1
+grep "End of run" -A1 log.wcsphSolver
+$PY "$root/tests/regression/checks/linearBasin.py" --case . --width 1.5 --length 8 --centre 3.6 0.75 --sponge 5 \
+  --end 9.6 --first 3.6 --window 6 9.6 --gauges --probes --phase
