@@ -23,6 +23,7 @@ dir=$1 aOverDx=$2 walls=${3:-paper} diffusion=${4:-Fourtakas}
 . "$root/etc/bashrc"
 PY=${PY:-/usr/bin/python3}
 rm -rf "$dir"
+mkdir -p "$(dirname "$dir")"
 cp -r "$root/tutorials/standingWave2D" "$dir"
 cd "$dir"
 rm -f Allrun Allclean

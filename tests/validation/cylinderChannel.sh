@@ -13,9 +13,11 @@
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$1 dx=$2 walls=${3:-paper}
+case "$walls" in paper | dfp) ;; *) echo "cylinderChannel.sh: walls '$walls': expected paper or dfp" >&2; exit 1 ;; esac
 . "$root/etc/bashrc"
 PY=${PY:-/usr/bin/python3}
 rm -rf "$dir"
+mkdir -p "$(dirname "$dir")"
 cp -r "$root/tutorials/verticalCylinder3D" "$dir"
 cd "$dir"
 rm -f Allrun Allclean
