@@ -104,6 +104,7 @@ std::vector<Vec3> boxWallLattice(const Vec3& min, const Vec3& max, double dx, in
         // The face spans the grown box along the tangential axes, except toward open faces.
         std::array<double, 3> lo{}, hi{}, start{};
         std::array<long, 3> n{1, 1, 1};
+        std::array<bool, 3> extra{false, false, false};
         for (int t : axes) {
           if (t == axis || (dimension == 2 && t == 1)) continue;
           lo[t] = layout.open[2 * t] ? min[t] : min[t] - d;
@@ -112,13 +113,18 @@ std::vector<Vec3> boxWallLattice(const Vec3& min, const Vec3& max, double dx, in
           const double m = std::ceil((lo[t] - (min[t] + offset)) / dx - 1e-9);
           start[t] = min[t] + offset + m * dx;
           n[t] = countAlong(start[t], hi[t], dx);
+          // A side that is not a whole number of dx leaves the last point short of the grown
+          // box's edge; more than dx/2 short, one more point on the edge closes the corner
+          // column where two faces meet (else fluid went down it and under the bed).
+          extra[t] = hi[t] - (start[t] + double(n[t] - 1) * dx) > 0.5 * dx * (1 + 1e-6);
+          n[t] += extra[t];
         }
         for (long a = 0; a < n[0]; ++a)
           for (long b = 0; b < n[1]; ++b)
             for (long c = 0; c < n[2]; ++c) {
               Vec3 p;
               const long idx[3] = {a, b, c};
-              for (int t : axes) p[t] = start[t] + idx[t] * dx;
+              for (int t : axes) p[t] = extra[t] && idx[t] == n[t] - 1 ? hi[t] : start[t] + idx[t] * dx;
               p[axis] = normalCoord;
               if (dimension == 2) p.y() = 0;
               add(p);

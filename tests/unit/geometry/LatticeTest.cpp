@@ -253,6 +253,24 @@ TEST(Lattice, ClosedBox3DHasNoDuplicatesAndCoversCorners) {
   EXPECT_EQ(keys.size(), pts.size());
 }
 
+TEST(Lattice, WallLayerOfANonMultipleBoxClosesItsCorners3D) {
+  // 0.3 m at dx 0.035 is 8.57 dx: the faces' lattices stopped 0.86 dx short of the far edges,
+  // leaving the corner column where two walls meet empty (session 18: fluid went down it and
+  // under the bed). Each face now ends on the grown box's edge.
+  const double dx = 0.035, d = dx / 2, top = 0.3 + d;
+  WallLayout w;
+  w.layers = 1;
+  auto pts = boxWallLattice({0, 0, 0}, {0.3, 0.3, 0.3}, dx, 3, w);
+  int onFarEdge = 0;
+  for (const auto& p : pts)
+    if (std::abs(p.x() - top) < 1e-9 && std::abs(p.y() - top) < 1e-9) ++onFarEdge;
+  EXPECT_GE(onFarEdge, 10);  // the vertical edge x = y = 0.3 + dx/2: 9 lattice levels and its end
+  double closest = 1e300;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = i + 1; j < pts.size(); ++j) closest = std::min(closest, (pts[i] - pts[j]).norm());
+  EXPECT_GT(closest, 0.5 * dx);  // the edge's points are no closer than dx/2 to their neighbours
+}
+
 TEST(CaseBuilder, DamBreakGroupsIdsAndSpacing) {
   CaseBuildResult r = build(damBreakSetup);
   const ParticleStore& ps = r.particles;
