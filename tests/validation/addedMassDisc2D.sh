@@ -45,7 +45,7 @@ FoamFile { version 2.0; format ascii; class dictionary; location "constant"; obj
 tankMotion { type oscillatingLinear; amplitude (0.01 0 0); omega 6.283185307; rampTime 1; }
 D
 $PY - "$walls" "$diffusion" <<'P'
-import re, sys
+import math, re, sys
 s = open("constant/sphProperties").read()
 s = re.sub(r"viscosity\s*\{.*?\}", "viscosity\n{\n    type        laminar;\n}", s, flags=re.S)
 s = re.sub(r"densityDiffusion\s*\{.*?\}", "densityDiffusion\n{\n    type        " + sys.argv[2] + ";\n    delta       0.1;\n}", s, flags=re.S)
@@ -74,7 +74,7 @@ c = c[: c.index("functions")] + """functions
     {
         type            probes;
         fields          (p);
-        probeLocations  ((1.17000 0 1.00000) (1.16742 0 1.02952) (1.15975 0 1.05814) (1.14722 0 1.08500) (1.13023 0 1.10927) (1.10927 0 1.13023) (1.08500 0 1.14722) (1.05814 0 1.15975) (1.02952 0 1.16742) (1.00000 0 1.17000) (0.97048 0 1.16742) (0.94186 0 1.15975) (0.91500 0 1.14722) (0.89073 0 1.13023) (0.86977 0 1.10927) (0.85278 0 1.08500) (0.84025 0 1.05814) (0.83258 0 1.02952) (0.83000 0 1.00000) (0.83258 0 0.97048) (0.84025 0 0.94186) (0.85278 0 0.91500) (0.86977 0 0.89073) (0.89073 0 0.86977) (0.91500 0 0.85278) (0.94186 0 0.84025) (0.97048 0 0.83258) (1.00000 0 0.83000) (1.02952 0 0.83258) (1.05814 0 0.84025) (1.08500 0 0.85278) (1.10927 0 0.86977) (1.13023 0 0.89073) (1.14722 0 0.91500) (1.15975 0 0.94186) (1.16742 0 0.97048));
+        probeLocations  (%s);
         writeInterval   0.01;
     }
     flow
@@ -86,33 +86,35 @@ c = c[: c.index("functions")] + """functions
     }
 }
 """
-open("system/controlDict", "w").write(c)
+open("system/controlDict", "w").write(c % " ".join(
+    "(%.5f 0 %.5f)" % (1 + 0.17 * math.cos(math.pi * k / 18), 1 + 0.17 * math.sin(math.pi * k / 18)) for k in range(36)))
 P
 setupCase > log.setupCase 2>&1
 wcsphSolver > log.wcsphSolver 2>&1
 $PY - <<'P'
 import numpy as np
-f = np.loadtxt("postProcessing/disc/0/force.dat", comments="#")
-m = (f[:, 0] >= 2) & (f[:, 0] <= 5)
-t, fx = f[m, 0], f[m, 1]
 w, a = 2 * np.pi, 0.1
 F0 = 1000 * np.pi * a * a * 0.01 * w * w
-M = np.stack([np.sin(w * t), np.cos(w * t), np.ones_like(t)], 1)
-c = np.linalg.lstsq(M, fx, rcond=None)[0]
+
+
+def fit(rows, v):
+    """v ~ c0 sin(w t) + c1 cos(w t) + c2 over 2-5 s (rows[:, 0] the time)."""
+    m = (rows[:, 0] >= 2) & (rows[:, 0] <= 5)
+    t = rows[m, 0]
+    return np.linalg.lstsq(np.stack([np.sin(w * t), np.cos(w * t), np.ones_like(t)], 1), v[m], rcond=None)[0]
+
+
+f = np.loadtxt("postProcessing/disc/0/force.dat", comments="#")
+c = fit(f, f[:, 1])
 u = np.array([[float(v) for v in l.replace("(", " ").replace(")", " ").split()]
               for l in open("postProcessing/flow/0/U.dat") if not l.startswith("#")])
-mu = (u[:, 0] >= 2) & (u[:, 0] <= 5)
-Mu = np.stack([np.sin(w * u[mu, 0]), np.cos(w * u[mu, 0]), np.ones(mu.sum())], 1)
 for i, where in enumerate(("far field (0.3, 1)", "above, r 0.5", "below, r 0.5", "below, r 0.15",
                            "before, r 0.15", "behind, r 0.15")):
-    cu = np.linalg.lstsq(Mu, u[mu, 1 + 3 * i], rcond=None)[0] / (0.01 * w)
+    cu = fit(u, u[:, 1 + 3 * i]) / (0.01 * w)
     print(f"  u_x {where:20s} sin {cu[0]:+.3f} cos {cu[1]:+.3f} mean {cu[2]:+.3f} (x0 omega)")
 r = np.loadtxt("postProcessing/ring/0/p.dat", comments="#")
 th = 2 * np.pi * np.arange(36) / 36
-Fr = -(r[:, 1:] * np.cos(th)).sum(1) * (2 * np.pi / 36) * 0.17  # -(ring integral of p n_x)
-mr = (r[:, 0] >= 2) & (r[:, 0] <= 5)
-Mr = np.stack([np.sin(w * r[mr, 0]), np.cos(w * r[mr, 0]), np.ones(mr.sum())], 1)
-cr = np.linalg.lstsq(Mr, Fr[mr], rcond=None)[0] / F0
+cr = fit(r, -(r[:, 1:] * np.cos(th)).sum(1) * (2 * np.pi / 36) * 0.17) / F0  # -(ring integral of p n_x)
 print(f"  pressure on the ring r 0.17 m: sin {cr[0]:+.3f} cos {cr[1]:+.3f} F0")
 print(f"addedMassDisc2D: Ca {c[0] / F0:.3f} (potential flow 1), velocity part {c[1] / F0:+.3f} F0, "
       f"mean {c[2]:.2f} N/m, F0 {F0:.2f} N/m")
