@@ -196,6 +196,11 @@ def main():
                          "phase at the first gauge taken out")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
+    if not 0.2 < a.sponge < a.length:
+        ap.error("--sponge %g: expected between the paddle's face (0.2 m) and --length (%g m)" % (a.sponge, a.length))
+    if not (0.2 + a.a < a.centre[0] < a.sponge and a.width > 2 * a.a):
+        ap.error("--centre %g %g, --width %g: the cylinder (radius %g m) must lie between the paddle's face and the "
+                 "sponge, in a basin wider than it" % (*a.centre, a.width, a.a))
     F0, _, _ = cylinderForce.ppp.maccamy_fuchs(a.H, a.T, a.d, a.a)
     xc, yc = a.centre
     pts = [(name, ring, xc + 0.5 * sum(ring) * math.cos(s0), a.width / 2 + 0.5 * sum(ring) * math.sin(s0))
