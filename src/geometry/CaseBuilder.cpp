@@ -278,6 +278,20 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
   }
   const double mass = phys.rho0 * std::pow(dx, ctx.dimension);
   std::uint64_t nextId = 0;
+  // Each boundary particle's vector to its wall's surface (toWallX/Y/Z; fluid: 0), for the
+  // ghost-node boundary: the first candidate whose mirror p + 2 v is where fluid may be (inside
+  // a container, if any, and outside every solid body); none: 0 (plain DBC there).
+  bool anyContainer = false;
+  for (const auto& s : entries) anyContainer |= s.containerWall;
+  const auto fluidMayBe = [&](const Vec3& q) {
+    bool inContainer = !anyContainer;
+    for (const auto& s : entries) {
+      if (s.solid && s.shape->inside(q)) return false;
+      if (s.containerWall && s.shape->inside(q)) inContainer = true;
+    }
+    return inContainer;
+  };
+  std::vector<real>* toWall[3] = {&ps.addField("toWallX"), &ps.addField("toWallY"), &ps.addField("toWallZ")};
   for (const auto& it : set.items) {
     if (!it.alive) continue;
     const EntryState& s = entries[static_cast<std::size_t>(it.entry)];
@@ -288,6 +302,12 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
     const double p = tait.B() * (std::pow(rho / phys.rho0, tait.gamma) - 1);
     ps.push_back(it.p.x(), it.p.y(), it.p.z(), 0, 0, 0, rho, p, mass * it.volume, nextId++, s.type,
                  static_cast<std::uint16_t>(it.group));
+    if (s.type != ParticleType::fluid)
+      for (const Vec3& v : s.shape->toWallCandidates(it.p))
+        if (fluidMayBe(it.p + 2 * v)) {
+          for (int a = 0; a < 3; ++a) toWall[a]->back() = real(v[a]);
+          break;
+        }
     r.groups[static_cast<std::size_t>(it.group)].count++;
   }
   domainBox(&setup, ps, r.domainMin, r.domainMax);

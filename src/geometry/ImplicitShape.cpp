@@ -45,6 +45,13 @@ bool ImplicitShape::inside(const Vec3& p) const {
   return inBounds(q) && signedDistance(q) < 0;
 }
 
+std::vector<Vec3> ImplicitShape::toWallCandidates(const Vec3& p) const {
+  Vec3 g;
+  const double d = distanceAndGradient(p, g);
+  if (!std::isfinite(d) || !(g.norm() > 0)) return {};
+  return {Vec3(-d * g)};
+}
+
 Vec3 ImplicitShape::gradient(const Vec3& p) const {
   const double e = 1e-4 * ctx_.dx;
   Vec3 g = Vec3::Zero();

@@ -43,6 +43,8 @@ class ImplicitShape : public Shape {
   std::vector<Vec3> solidBodyPoints() const override { return offsetLayers(-1); }
   double boundaryVolumeFactor() const override { return ctx_.wallLayout.layerSpacing; }
   std::pair<Vec3, Vec3> bounds() const override { return {lo_, hi_}; }
+  // The nearest surface point: p - phi(p) grad phi(p).
+  std::vector<Vec3> toWallCandidates(const Vec3& p) const override;
 
  protected:
   void setBounds(const Vec3& lo, const Vec3& hi);

@@ -48,6 +48,10 @@ class Shape {
   virtual double boundaryVolumeFactor() const { return 1.0; }
   // Bounding box (min, max) of the shape's inside.
   virtual std::pair<Vec3, Vec3> bounds() const = 0;
+  // Vectors from a boundary particle at p to its wall's surface, nearest first: the mirror of
+  // p across the surface is p + 2 v (the ghost node of English et al. 2022's boundary,
+  // docs/boundaries.md). The builder keeps the first whose mirror lies where fluid may be.
+  virtual std::vector<Vec3> toWallCandidates(const Vec3& p) const = 0;
 
   static std::unique_ptr<Shape> create(const Dictionary& d, const LatticeContext& ctx);
 };

@@ -45,6 +45,8 @@ struct PairParams {
   double nu0 = 1e-6, alpha = 0, delta = 0, beta = 0.7;
   bool modifiedDBC = true;
   bool wallDensityFromPressure = false;  // modified DBC: boundary density from Eq. 13's pressure
+  bool ghostNodeDBC = false;             // boundary density from the mirrored ghost node
+  double ghostMinDeterminant = 1e-3;     // ghost node: first order above this |det A|
   double skin = 0;                       // absolute skin s of the cell list [m]: cells are 2h + s
   // CSPM (Eq. 4): fallback to the plain gradient below this det L or above this condition.
   double cspmMinDeterminant = 0.5, cspmMaxCondition = 25;

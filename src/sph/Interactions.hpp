@@ -30,6 +30,7 @@
 #include <cstdint>
 
 #include "boundary/DynamicBoundary.hpp"
+#include "boundary/GhostNodeBoundary.hpp"
 #include "boundary/ModifiedDynamicBoundary.hpp"
 #include "sph/AlignedAllocator.hpp"
 #include "sph/CellList.hpp"
@@ -97,6 +98,7 @@ class Interactions final : public ForceModel {
       boundaryPass(ps, cells, rates, mdbc_, st, halo);
     else
       boundaryPass(ps, cells, rates, dbc_, st, halo);
+    if (prm_.ghostNodeDBC) ghostNodePass(ps, cells, rates, halo);
     if constexpr (kPrePass) {
       prePass(ps, cells, st);
       if constexpr (Turb::active || kGrad)
@@ -324,6 +326,70 @@ class Interactions final : public ForceModel {
           P[i] = pw[i] / (rhoW[i] * rhoW[i]);
         }
     }
+  }
+
+  // Ghost-node walls (boundary/GhostNodeBoundary.hpp), after the DBC pass: each owned boundary
+  // particle with a wall vector takes its density from its mirror (rate 0), then its pressure
+  // (Eq. 10); the others keep DBC's. Scalar double arithmetic over the mirror's candidate
+  // cells: once per boundary particle, not per fluid pair.
+  void ghostNodePass(ParticleStore& ps, const CellList& cells, Rates& rates, GhostExchange* halo) {
+    const std::size_t nOwned = ps.owned(), np = ps.size();
+    const real *wx = ps.field("toWallX").data(), *wy = ps.field("toWallY").data(),
+               *wz = ps.field("toWallZ").data();
+    const std::uint8_t* type = ps.type.data();
+    const double *px = ps.x.data(), *py = ps.y.data(), *pz = ps.z.data();
+    const real *m = ps.mass.data(), *rho = ps.rho.data();
+    real* drho = rates.drho.data();
+    const auto& o = cells.origin();
+    const auto& ng = cells.gridSize();
+    const double invL = 1.0 / cells.cellSize(), sup2 = 4 * prm_.h * prm_.h;
+    const Kernel<Dim, double> ker(prm_.h);
+    const TaitEOS eos = prm_.eos;
+    const double minDet = prm_.ghostMinDeterminant;
+    pNew_.resize(np);
+    real* rhoNew = pNew_.data();
+    const auto cellIndex = [&](int a, double q) {
+      return std::clamp(int(std::floor((q - o[std::size_t(a)]) * invL)), 0, ng[std::size_t(a)] - 1);
+    };
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < nOwned; ++i) {
+      rhoNew[i] = rho[i];
+      if (type[i] == 0 || (wx[i] == 0 && wy[i] == 0 && wz[i] == 0)) continue;
+      const double g[3] = {px[i] + 2.0 * wx[i], py[i] + 2.0 * wy[i], pz[i] + 2.0 * wz[i]};
+      const int cx = cellIndex(0, g[0]), cz = cellIndex(2, g[2]), cy = Dim == 3 ? cellIndex(1, g[1]) : 0;
+      const auto cell = std::uint32_t(
+          (std::size_t(cz) * std::size_t(ng[1]) + std::size_t(cy)) * std::size_t(ng[0]) + std::size_t(cx));
+      GhostNodeMoments<Dim> mom;
+      cells.forEachRange(cell, [&](std::uint32_t b, std::uint32_t e) {
+        for (std::uint32_t j = b; j < e; ++j) {
+          if (type[j] != 0) continue;
+          const double d[3] = {g[0] - px[j], g[1] - py[j], g[2] - pz[j]};
+          const double r2 = d[0] * d[0] + d[2] * d[2] + (Dim == 3 ? d[1] * d[1] : 0.0);
+          if (r2 >= sup2) continue;
+          const double r = std::sqrt(r2);
+          const double dd[3] = {d[0], Dim == 3 ? d[1] : d[2], d[2]};  // Dim components: x, [y,] z
+          mom.add(dd, ker.W(r), ker.gradFactor(r), double(m[j]), double(m[j]) / double(rho[j]));
+        }
+      });
+      double back[3] = {-2.0 * wx[i], -2.0 * wy[i], -2.0 * wz[i]};  // r_k - g
+      if constexpr (Dim == 2) back[1] = back[2];
+      rhoNew[i] = real(std::max(eos.rho0, mom.density(back, eos.rho0, minDet)));
+      drho[i] = 0;
+    }
+    real *rhoW = ps.rho.data(), *p = ps.p.data(), *V = V_.data(), *P = P_.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < nOwned; ++i)
+      if (type[i] != 0) {
+        rhoW[i] = rhoNew[i];
+        p[i] = real(eos.pressure(rhoW[i]));
+      }
+    if (halo) halo->updatePressure(ps);  // ghosts' wall densities and pressures from their owners
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < np; ++i)
+      if (type[i] != 0) {
+        V[i] = m[i] / rhoW[i];
+        P[i] = p[i] / (rhoW[i] * rhoW[i]);
+      }
   }
 
   // Pass 2b (CSPM and/or SPS), owned fluid particles: L_i = -sum_j V_j F r_ij r_ij^T (Eq. 4)

@@ -64,7 +64,11 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
   if (sub && s.densityDiffusion != DensityDiffusionType::none)
     s.delta = positive(*sub, "delta", s.delta, true);
 
-  s.boundary = chooseModel(d, "boundary", {BoundaryType::modifiedDBC, BoundaryType::DBC}, s.boundary, sub);
+  s.boundary =
+      chooseModel(d, "boundary", {BoundaryType::modifiedDBC, BoundaryType::DBC, BoundaryType::ghostNodeDBC},
+                  s.boundary, sub);
+  if (sub && s.boundary == BoundaryType::ghostNodeDBC)
+    s.ghostMinDeterminant = positive(*sub, "minDeterminant", s.ghostMinDeterminant);
   if (sub && s.boundary == BoundaryType::modifiedDBC) {
     s.beta = sub->getScalarOr("beta", s.beta);
     if (!(s.beta >= 0 && s.beta <= 1)) sub->error("beta", "expected a blending factor in [0, 1] (Eq. 13)");

@@ -5,7 +5,7 @@
 //   kernel WendlandC2;  hCoef 1.5;  c0 30; | coefSound 10;  gamma 7;  precision single;
 //   viscosity { type laminar; }  | { type artificial; alpha 0.01; }
 //   densityDiffusion { type none; } | { type MolteniColagrossi; delta 0.1; } | Fourtakas
-//   boundary { type modifiedDBC; beta 0.7; } | { type DBC; }
+//   boundary { type modifiedDBC; beta 0.7; } | { type DBC; } | { type ghostNodeDBC; minDeterminant 1e-3; }
 //   timeIntegration { type symplectic; cflNumber 0.2; } | { type verlet; verletSteps 40; }
 //   kernelCorrection none; | CSPM; | { type CSPM; minDeterminant 0.5; maxCondition 25; }
 //   turbulence none; | SPS; | { type SPS; Cs 0.1; kappa 0.4; CI 0.0066; }

@@ -49,6 +49,8 @@ std::unique_ptr<Scheme> Scheme::create(const SchemeSettings& s) {
   p.beta = s.beta;
   p.modifiedDBC = s.boundary == BoundaryType::modifiedDBC;
   p.wallDensityFromPressure = s.wallDensityFromPressure;
+  p.ghostNodeDBC = s.boundary == BoundaryType::ghostNodeDBC;
+  p.ghostMinDeterminant = s.ghostMinDeterminant;
   p.skin = 2.0 * p.h * s.neighbourSkin;
   p.cspmMinDeterminant = s.cspmMinDeterminant;
   p.cspmMaxCondition = s.cspmMaxCondition;
@@ -175,6 +177,29 @@ void Scheme::initialise(ParticleStore& ps) {
   needSort_ = true;
   // A restart with SPS switched off must not carry (and write) a stale eddy viscosity.
   if (settings_.turbulence == TurbulenceType::none) ps.removeField("nuT");
+  // Ghost-node walls read each boundary particle's vector to its wall (written by setupCase);
+  // other walls carry none.
+  const char* toWall[3] = {"toWallX", "toWallY", "toWallZ"};
+  ghostReach_ = 0;
+  if (settings_.boundary != BoundaryType::ghostNodeDBC) {
+    for (const char* f : toWall) ps.removeField(f);
+  } else {
+    for (const char* f : toWall)
+      if (!ps.hasField(f))
+        throw FatalError(
+            std::string("ghostNodeDBC walls need each boundary particle's vector to its wall, the "
+                        "field '") +
+            f +
+            "' of particles.h5, which setupCase writes: run setupCase again (or start from a "
+            "time folder of a ghostNodeDBC run)");
+    const real *wx = ps.field("toWallX").data(), *wy = ps.field("toWallY").data(),
+               *wz = ps.field("toWallZ").data();
+    double reach = 0;
+    for (std::size_t i = 0; i < ps.owned(); ++i)
+      reach = std::max(
+          reach, 2.0 * std::sqrt(double(wx[i]) * wx[i] + double(wy[i]) * wy[i] + double(wz[i]) * wz[i]));
+    ghostReach_ = maxAll(reach);
+  }
   eosAll(ps, false);
   ensureNeighbours(ps, 0.0, true);  // with a halo: migration and ghosts first
   // One evaluation for the first dt; it may set wall densities from their pressure (modified

@@ -86,8 +86,9 @@ class Scheme {
   // Decomposed run: ghosts take their owners' current state (for function objects after a
   // step). Collective: every process calls it.
   void updateGhosts(ParticleStore& ps);
-  // Halo width: kernel support plus the cell list's skin.
-  double haloWidth() const { return 2.0 * prm_.h + prm_.skin; }
+  // Halo width: kernel support plus the cell list's skin, plus, with ghost-node walls, the
+  // farthest mirror (twice the longest wall vector over all processes).
+  double haloWidth() const { return 2.0 * prm_.h + prm_.skin + ghostReach_; }
 
   // One force evaluation of the current state (re-sorting if needed), the added terms taken at
   // time t: for tests, benchmarks.
@@ -114,6 +115,7 @@ class Scheme {
   bool initialised_ = false, needSort_ = true;
   double dispSinceSort_ = 0;  // bound on any particle's displacement since the last sort
   double stableDt_ = 0, nuMax_ = 0, dtLast_ = 0;
+  double ghostReach_ = 0;  // ghost-node walls: 2 max |toWall| [m]
   std::size_t lastRemoved_ = 0, totalRemoved_ = 0, outsideCount_ = 0;
   std::int64_t stepIndex_ = 0;
   SchemeTimings timings_;

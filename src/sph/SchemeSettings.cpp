@@ -38,7 +38,17 @@ const char* toName(DensityDiffusionType d) {
   }
   return "?";
 }
-const char* toName(BoundaryType b) { return b == BoundaryType::modifiedDBC ? "modifiedDBC" : "DBC"; }
+const char* toName(BoundaryType b) {
+  switch (b) {
+    case BoundaryType::modifiedDBC:
+      return "modifiedDBC";
+    case BoundaryType::DBC:
+      return "DBC";
+    case BoundaryType::ghostNodeDBC:
+      return "ghostNodeDBC";
+  }
+  return "?";
+}
 const char* toName(KernelCorrectionType k) { return k == KernelCorrectionType::CSPM ? "CSPM" : "none"; }
 const char* toName(TurbulenceType t) { return t == TurbulenceType::SPS ? "SPS" : "none"; }
 const char* toName(IntegratorType i) { return i == IntegratorType::symplectic ? "symplectic" : "verlet"; }
@@ -56,7 +66,7 @@ DensityDiffusionType densityDiffusionFromName(const std::string& w) {
                    DensityDiffusionType::Fourtakas, DensityDiffusionType::Antuono});
 }
 BoundaryType boundaryFromName(const std::string& w) {
-  return fromName(w, "boundary", {BoundaryType::modifiedDBC, BoundaryType::DBC});
+  return fromName(w, "boundary", {BoundaryType::modifiedDBC, BoundaryType::DBC, BoundaryType::ghostNodeDBC});
 }
 IntegratorType integratorFromName(const std::string& w) {
   return fromName(w, "integrator", {IntegratorType::symplectic, IntegratorType::verlet});

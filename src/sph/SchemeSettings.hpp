@@ -11,7 +11,7 @@ namespace sph {
 enum class KernelType { WendlandC2, cubicSpline };
 enum class ViscosityType { laminar, artificial };
 enum class DensityDiffusionType { none, MolteniColagrossi, Fourtakas, Antuono };
-enum class BoundaryType { modifiedDBC, DBC };
+enum class BoundaryType { modifiedDBC, DBC, ghostNodeDBC };
 enum class KernelCorrectionType { none, CSPM };  // Eq. 3-4
 enum class TurbulenceType { none, SPS };         // Eq. 8-9
 enum class IntegratorType { symplectic, verlet };
@@ -51,6 +51,10 @@ struct SchemeSettings {
   // (Tait inverted, not below rho0), so its own EOS pressure p'_k does not keep the
   // compression of earlier impacts.
   bool wallDensityFromPressure = false;
+  // Ghost-node DBC (English et al. 2022): a boundary particle's density is interpolated at its
+  // mirror across the wall, first order where the moment matrix's |det| >= this, else by
+  // Shepard (src/boundary/GhostNodeBoundary.hpp).
+  double ghostMinDeterminant = 1e-3;
 
   IntegratorType integrator = IntegratorType::symplectic;
   int verletSteps = 40;  // Verlet: an Euler step every verletSteps steps

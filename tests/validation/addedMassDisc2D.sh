@@ -11,7 +11,7 @@
 # probes at r = 0.17 m (equal to the disc's in linear potential flow: the annulus between holds
 # no net momentum change). The models are the cylinder tutorial's (laminar, Fourtakas 0.1, the
 # modified DBC, beta 0.7, CFL 0.2).
-#   tests/validation/addedMassDisc2D.sh DIR A_OVER_DX [paper|dfp|beta1dfp|dbc] [DENSITY_DIFFUSION]
+#   tests/validation/addedMassDisc2D.sh DIR A_OVER_DX [paper|dfp|beta1dfp|dbc|ghost] [DENSITY_DIFFUSION]
 # (beta1dfp: beta 1 with densityFromPressure; dbc: the plain dynamic boundary; the fourth argument
 # replaces Fourtakas, e.g. MolteniColagrossi.) Measured (session 18, 1 thread, 90 s at a/dx 4.6):
 # paper Ca 1.25, velocity part -1.61, the ring 1.84 / -0.60; beta1dfp 0.63 / -0.95, the ring
@@ -51,12 +51,13 @@ s = re.sub(r"viscosity\s*\{.*?\}", "viscosity\n{\n    type        laminar;\n}", 
 s = re.sub(r"densityDiffusion\s*\{.*?\}", "densityDiffusion\n{\n    type        " + sys.argv[2] + ";\n    delta       0.1;\n}", s, flags=re.S)
 walls = {"paper": "    beta        0.7;", "dfp": "    beta        0.7;\n    densityFromPressure yes;",
          "beta1dfp": "    beta        1;\n    densityFromPressure yes;"}
-if sys.argv[1] == "dbc":
-    s = re.sub(r"boundary\s*\{.*?\}", "boundary\n{\n    type        DBC;\n}", s, flags=re.S)
+if sys.argv[1] in ("dbc", "ghost"):
+    t = {"dbc": "DBC", "ghost": "ghostNodeDBC"}[sys.argv[1]]
+    s = re.sub(r"boundary\s*\{.*?\}", "boundary\n{\n    type        " + t + ";\n}", s, flags=re.S)
 elif sys.argv[1] in walls:
     s = s.replace("    beta        0.7;", walls[sys.argv[1]])
 else:
-    sys.exit("addedMassDisc2D.sh: walls '%s': expected one of paper, dfp, beta1dfp, dbc" % sys.argv[1])
+    sys.exit("addedMassDisc2D.sh: walls '%s': expected one of paper, dfp, beta1dfp, dbc, ghost" % sys.argv[1])
 open("constant/sphProperties", "w").write(s)
 c = open("system/controlDict").read()
 c = re.sub(r"endTime\s+[0-9.]+;", "endTime         5;", c)

@@ -8,12 +8,12 @@
 # window 6-9.6 s: after the ramped train has reached the cylinder and before its reflection can
 # come back from the paddle. With the cylinder centred, the side walls are the symmetry planes of
 # a row of cylinders 1.5 m apart, so no transverse mode is excited below 2 pi / 1.5 m^-1 > k.
-#   tests/validation/cylinderChannel.sh DIR DX [paper|dfp]
+#   tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
 # Prints linearBasin.py's tables: the force per period and over the window, the gauges, probes.
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$1 dx=$2 walls=${3:-paper}
-case "$walls" in paper | dfp) ;; *) echo "cylinderChannel.sh: walls '$walls': expected paper or dfp" >&2; exit 1 ;; esac
+case "$walls" in paper | dfp | ghost) ;; *) echo "cylinderChannel.sh: walls '$walls': expected paper, dfp or ghost" >&2; exit 1 ;; esac
 . "$root/etc/bashrc"
 PY=${PY:-/usr/bin/python3}
 rm -rf "$dir"
@@ -31,6 +31,9 @@ sed -i 's/((4 2.5) (6.0 2.5) (6.35 2.5) (6.85 2.5) (6.6 2.25) (6.6 0.5))/((2 0.7
 sed -i 's/(6.35 2.5 /(3.35 0.75 /g; s/(6.6 2.25 /(3.6 0.5 /g; s/(6.85 2.5 /(3.85 0.75 /g' $c
 if [ "$walls" = dfp ]; then
   sed -i 's/^\(    beta  *[0-9.]*;\)/\1\n    densityFromPressure yes;/' constant/sphProperties
+elif [ "$walls" = ghost ]; then
+  sed -i 's/^\(    type  *\)modifiedDBC;/\1ghostNodeDBC;/; /^    beta  *[0-9.]*;/d' constant/sphProperties
+  grep -q ghostNodeDBC constant/sphProperties || { echo "cylinderChannel.sh: no modifiedDBC entry to replace" >&2; exit 1; }
 fi
 grep -q "x0              5;" constant/waveProperties && grep -q "(8 1.5 0.8)" $f && grep -q "(3.6 0.75 0)" $c && grep -q "(3.85 0.75 0.4)" $c || {
   echo "cylinderChannel.sh: the tutorial's dictionaries changed; update the edits" >&2

@@ -60,6 +60,25 @@ FittedPoints BoxShape::fluidPoints(const FluidFit& fit) const {
   return fillBoxLattice(min_, fluidMax(fit.level), ctx_.dx, ctx_.dimension, fit.planes);
 }
 
+std::vector<Vec3> BoxShape::toWallCandidates(const Vec3& p) const {
+  const int nAxes = 3;
+  Vec3 c = p;
+  for (int a = 0; a < nAxes; ++a) c[a] = std::clamp(p[a], min_[a], max_[a]);
+  if (ctx_.dimension == 2) c.y() = p.y();
+  if ((c - p).norm() > 1e-9 * ctx_.dx) return {Vec3(c - p)};
+  std::vector<Vec3> v;
+  for (int a = 0; a < nAxes; ++a) {
+    if (ctx_.dimension == 2 && a == 1) continue;
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+    lo[a] = min_[a] - p[a];
+    hi[a] = max_[a] - p[a];
+    v.push_back(lo);
+    v.push_back(hi);
+  }
+  std::stable_sort(v.begin(), v.end(), [](const Vec3& a, const Vec3& b) { return a.norm() < b.norm(); });
+  return v;
+}
+
 std::vector<Vec3> BoxShape::containerWallPoints() const {
   return boxWallLattice(min_, max_, ctx_.dx, ctx_.dimension, ctx_.wallLayout);
 }

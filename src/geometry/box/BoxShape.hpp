@@ -14,6 +14,9 @@ class BoxShape : public Shape {
   std::vector<Vec3> solidBodyPoints() const override;
   double boundaryVolumeFactor() const override { return ctx_.wallLayout.layerSpacing; }
   std::pair<Vec3, Vec3> bounds() const override { return {min_, max_}; }
+  // Outside (container walls): to the nearest point of the box (an edge or corner diagonally).
+  // Inside (a solid body): to each face along its axis, nearest first.
+  std::vector<Vec3> toWallCandidates(const Vec3& p) const override;
 
  private:
   Vec3 fluidMax(double level) const;  // max_, its z lowered to a level below it

@@ -3,6 +3,8 @@
 // inside the shape), and primitives as walls in 2D.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <numbers>
@@ -140,4 +142,63 @@ TEST(CaseFeatures, SurfaceIn2DIsItsSectionByTheYZeroPlane) {
                      dir);
   EXPECT_EQ(r.particles.count(ParticleType::fluid), 40u * 20u);
   for (std::size_t i = 0; i < r.particles.size(); ++i) ASSERT_EQ(r.particles.y[i], 0.0);
+}
+
+// Ghost-node walls (docs/boundaries.md): every boundary particle's toWall vector reaches its
+// wall's surface (|v| = its distance to the surface), its mirror p + 2 v lies in the water's
+// space (inside the tank, outside the pile), and a tank's corner column points at the corner.
+// Particles whose mirrors would leave that space (the pile's below the bed and above the tank's
+// top, the bed's under the pile) carry none.
+TEST(CaseFeatures, WallVectorsReachTheSurfaceAndMirrorIntoTheWater) {
+  auto r = buildFrom(
+      "dimension 3; dx 0.02; geometry {"
+      " pile { type cylinder; role structure; point1 (0.5 0.3 -0.1); point2 (0.5 0.3 0.6); radius 0.1; }"
+      " tank { type box; role wall; min (0 0 0); max (1 0.6 0.5); open (zMax); }"
+      " water { type box; role fluid; min (0 0 0); max (1 0.6 0.5); level 0.34; } }");
+  const ParticleStore& ps = r.particles;
+  ASSERT_TRUE(ps.hasField("toWallX") && ps.hasField("toWallY") && ps.hasField("toWallZ"));
+  const auto& wx = ps.field("toWallX");
+  const auto& wy = ps.field("toWallY");
+  const auto& wz = ps.field("toWallZ");
+  std::size_t tank = 0, pile = 0, none = 0, corners = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const Vec3 p(ps.x[i], ps.y[i], ps.z[i]), v(wx[i], wy[i], wz[i]);
+    if (ps.type[i] == 0) {
+      ASSERT_EQ(v.norm(), 0.0) << "fluid carries no wall vector";
+      continue;
+    }
+    if (v.norm() == 0) {
+      ++none;
+      const bool pileOutside = ps.group[i] == 0 && (p.z() < 0.01 || p.z() > 0.49);
+      const bool bedUnderPile = ps.group[i] == 1 && std::hypot(p.x() - 0.5, p.y() - 0.3) < 0.1 + 0.02;
+      EXPECT_TRUE(pileOutside || bedUnderPile) << "only the pile's particles below the bed or above the "
+                                                  "tank, and the bed's under the pile, lack a mirror";
+      continue;
+    }
+    const Vec3 g = p + 2 * v;
+    const double e = 1e-9;  // a layer staggered onto a face's edge mirrors onto the next face
+    EXPECT_TRUE(g.x() > -e && g.x() < 1 + e && g.y() > -e && g.y() < 0.6 + e && g.z() > -e)
+        << "mirror outside the tank";
+    EXPECT_GT(std::hypot(g.x() - 0.5, g.y() - 0.3), 0.1 - 1e-6) << "mirror inside the pile";
+    if (ps.group[i] == 0) {  // the pile: to its lateral surface
+      ++pile;
+      EXPECT_NEAR(std::hypot(p.x() - 0.5, p.y() - 0.3) + v.norm(), 0.1, 1e-5);
+    } else {  // the tank: to the nearest point of the box
+      ++tank;
+      const Vec3 c(std::clamp(p.x(), 0.0, 1.0), std::clamp(p.y(), 0.0, 0.6), std::clamp(p.z(), 0.0, 0.5));
+      EXPECT_NEAR((p + v - c).norm(), 0, 1e-6);
+      corners += (p.x() < 0 && p.y() < 0 && p.z() < 0);
+      if (p.x() < 0 && p.y() < 0 && p.z() < 0) {
+        EXPECT_GT(v.x(), 0);
+        EXPECT_GT(v.y(), 0);
+        EXPECT_GT(v.z(), 0);
+      }
+    }
+  }
+  std::printf("  wall vectors: tank %zu, pile %zu, none %zu, tank corner-column particles %zu\n", tank, pile,
+              none, corners);
+  EXPECT_GT(tank, 5000u);
+  EXPECT_GT(pile, 500u);
+  EXPECT_GT(corners, 0u);
+  EXPECT_LT(none, 800u);
 }

@@ -137,12 +137,24 @@ ParticleStore perturbedBlock(int dim, double dx, unsigned seed) {
                      real(1000 * (1 + 0.003 * l)), 0, real(m0), id++, ParticleType::paddle, 2);
   // A wall particle with no fluid in reach (modified DBC falls back to the EOS).
   ps.push_back(nx * dx + 0.1, 0, -0.1, 0, 0, 0, 1002, 0, real(m0), id++, ParticleType::wall, 1);
+  // Ghost-node walls: each boundary particle's vector to its wall's surface (the bed's at
+  // z = -dx/2, the paddle's at x = -dx/2; the lone particle's mirror has no fluid either).
+  // The first bed column's particles have none (they keep DBC's continuity).
+  std::vector<real>*wx = &ps.addField("toWallX"), *wz = &ps.addField("toWallZ");
+  ps.addField("toWallY");
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.type[i] == std::uint8_t(ParticleType::wall) && ps.x[i] > -layers * dx + 0.5 * dx)
+      (*wz)[i] = real(-ps.z[i] - 0.5 * dx);
+    if (ps.type[i] == std::uint8_t(ParticleType::paddle)) (*wx)[i] = real(-ps.x[i] - 0.5 * dx);
+  }
+  (*wz)[ps.size() - 1] = real(0.02);
   return ps;
 }
 
 struct RefResult {
   std::map<std::uint64_t, V3> a;
   std::map<std::uint64_t, double> drho, p;
+  std::map<std::uint64_t, double> rho;  // ghost-node walls: the boundary density set
   // Magnitude scales: sum of |terms| (the comparison is relative to them). A pressure's scale is
   // B (rho/rho0)^gamma + B, the size of what Eq. 10 subtracts (its round-off does not vanish at p = 0).
   std::map<std::uint64_t, double> aMag, drhoMag, pMag;
@@ -198,12 +210,15 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
   std::vector<V3> r(n), v(n);
   std::vector<double> rho(n), m(n), p(n), Vol(n), pScale(n);
   std::vector<bool> fluid(n);
+  std::vector<V3> toWall(n, V3{0, 0, 0});
   for (std::size_t i = 0; i < n; ++i) {
     r[i] = {ps.x[i], ps.y[i], ps.z[i]};
     v[i] = {ps.vx[i], ps.vy[i], ps.vz[i]};
     rho[i] = ps.rho[i];
     m[i] = ps.mass[i];
     fluid[i] = ps.type[i] == 0;
+    if (s.boundary == BoundaryType::ghostNodeDBC)
+      toWall[i] = {ps.field("toWallX")[i], ps.field("toWallY")[i], ps.field("toWallZ")[i]};
     p[i] = B * (std::pow(rho[i] / rho0, gam) - 1);  // Eq. 10
     pScale[i] = B * (std::pow(rho[i] / rho0, gam) + 1);
     Vol[i] = m[i] / rho[i];
@@ -248,6 +263,68 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
       // The wall's density follows its pressure (Tait inverted, not below rho0).
       rho[k] = std::max(rho0, rho0 * std::pow(1 + std::max(pb[k], 0.0) / B, 1 / gam));
       Vol[k] = m[k] / rho[k];
+    }
+    if (s.boundary == BoundaryType::ghostNodeDBC && norm(toWall[k]) > 0) {
+      // Ghost node (English et al. 2022): a linear fit rho_g + grad rho . (r_j - g) to the fluid
+      // around the mirror g, weighted by V_j W and V_j grad W, extrapolated back to r_k.
+      const int N = s.dimension + 1;
+      const int ax[3] = {0, s.dimension == 3 ? 1 : 2, 2};
+      const V3 gk = {r[k][0] + 2 * toWall[k][0], r[k][1] + 2 * toWall[k][1], r[k][2] + 2 * toWall[k][2]};
+      double A[4][4] = {}, b[4] = {};
+      for (std::size_t j = 0; j < n; ++j) {
+        const V3 d = sub(gk, r[j]);
+        if (!fluid[j] || dot(d, d) >= 4 * h * h) continue;
+        const V3 gW = K.grad(d);
+        double w[4] = {K.W(norm(d))}, e[4] = {1};
+        for (int c = 0; c < s.dimension; ++c)
+          w[c + 1] = gW[std::size_t(ax[c])], e[c + 1] = d[std::size_t(ax[c])];
+        for (int p = 0; p < N; ++p) {
+          for (int q = 0; q < N; ++q) A[p][q] += Vol[j] * w[p] * e[q];
+          b[p] += m[j] * w[p];
+        }
+      }
+      double rk = rho0;
+      if (A[0][0] > 0) {
+        rk = b[0] / A[0][0];  // Shepard where the fit is singular
+        // Gaussian elimination with partial pivoting: det and x = (rho_g, -grad rho).
+        double M[4][5], det = 1, x[4] = {};
+        for (int p = 0; p < N; ++p) {
+          for (int q = 0; q < N; ++q) M[p][q] = A[p][q];
+          M[p][N] = b[p];
+        }
+        for (int c = 0; c < N; ++c) {
+          int piv = c;
+          for (int p = c + 1; p < N; ++p)
+            if (std::abs(M[p][c]) > std::abs(M[piv][c])) piv = p;
+          if (piv != c) {
+            for (int q = 0; q <= N; ++q) std::swap(M[c][q], M[piv][q]);
+            det = -det;
+          }
+          det *= M[c][c];
+          if (M[c][c] == 0) break;
+          for (int p = c + 1; p < N; ++p) {
+            const double f = M[p][c] / M[c][c];
+            for (int q = c; q <= N; ++q) M[p][q] -= f * M[c][q];
+          }
+        }
+        if (std::abs(det) >= s.ghostMinDeterminant) {
+          for (int p = N - 1; p >= 0; --p) {
+            x[p] = M[p][N];
+            for (int q = p + 1; q < N; ++q) x[p] -= M[p][q] * x[q];
+            x[p] /= M[p][p];
+          }
+          rk = x[0];
+          for (int c = 0; c < s.dimension; ++c) rk += x[c + 1] * 2 * toWall[k][std::size_t(ax[c])];
+        }
+      }
+      rho[k] = std::max(rho0, rk);  // a wall never pulls
+      Vol[k] = m[k] / rho[k];
+      pb[k] = B * (std::pow(rho[k] / rho0, gam) - 1);
+      pScale[k] = B * (std::pow(rho[k] / rho0, gam) + 1);
+      out.p[id] = pb[k];
+      out.pMag[id] = pScale[k];
+      out.drho[id] = 0;
+      out.rho[id] = rho[k];
     }
   }
   // CSPM (Eq. 4) and SPS (Eq. 8-9) per fluid particle, over all neighbours in the support.
@@ -398,7 +475,7 @@ std::vector<Combo> modelCombos() {
     for (auto visc : {ViscosityType::laminar, ViscosityType::artificial})
       for (auto diff :
            {DensityDiffusionType::none, DensityDiffusionType::Fourtakas, DensityDiffusionType::Antuono})
-        for (auto bnd : {BoundaryType::modifiedDBC, BoundaryType::DBC})
+        for (auto bnd : {BoundaryType::modifiedDBC, BoundaryType::DBC, BoundaryType::ghostNodeDBC})
           for (auto prec : {PairPrecision::double_, PairPrecision::single})
             for (auto [corr, turb] : {std::pair{KernelCorrectionType::CSPM, TurbulenceType::none},
                                       std::pair{KernelCorrectionType::none, TurbulenceType::SPS},
@@ -445,6 +522,10 @@ static void crossCheck(const Combo& c) {
     if (c.dim == 2) {
       EXPECT_EQ(rt.ay[i], 0.0);
     }
+    if (ref.rho.count(id)) {
+      EXPECT_LE(std::abs(ps.rho[i] - ref.rho.at(id)), tol * ref.rho.at(id))
+          << "ghost-node density of id " << id;
+    }
     ++checked;
     if (::testing::Test::HasFailure()) break;  // one particle's report is enough
   }
@@ -479,7 +560,8 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(ViscosityType::laminar, ViscosityType::artificial),
                        ::testing::Values(DensityDiffusionType::none, DensityDiffusionType::MolteniColagrossi,
                                          DensityDiffusionType::Fourtakas, DensityDiffusionType::Antuono),
-                       ::testing::Values(BoundaryType::modifiedDBC, BoundaryType::DBC),
+                       ::testing::Values(BoundaryType::modifiedDBC, BoundaryType::DBC,
+                                         BoundaryType::ghostNodeDBC),
                        ::testing::Values(PairPrecision::double_, PairPrecision::single)),
     [](const ::testing::TestParamInfo<ComboTuple>& info) { return comboName(toCombo(info.param)); });
 
