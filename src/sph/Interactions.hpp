@@ -331,7 +331,7 @@ class Interactions final : public ForceModel {
   // Ghost-node walls (boundary/GhostNodeBoundary.hpp), after the DBC pass: each owned boundary
   // particle with a wall vector takes its density from its mirror (rate 0), then its pressure
   // (Eq. 10); the others keep DBC's. Scalar double arithmetic over the mirror's candidate
-  // cells: once per boundary particle, not per fluid pair.
+  // cells (a branch-free SIMD version that summed every candidate ran 1.9x slower, session 19).
   void ghostNodePass(ParticleStore& ps, const CellList& cells, Rates& rates, GhostExchange* halo) {
     const std::size_t nOwned = ps.owned(), np = ps.size();
     const real *wx = ps.field("toWallX").data(), *wy = ps.field("toWallY").data(),
@@ -348,6 +348,12 @@ class Interactions final : public ForceModel {
     const double minDet = prm_.ghostMinDeterminant;
     pNew_.resize(np);
     real* rhoNew = pNew_.data();
+    // Fluid particles before each index (the store is sorted by cell): candidate ranges without
+    // fluid (walls above the water, their mirrors in the air) are skipped whole.
+    fluidBefore_.resize(np + 1);
+    fluidBefore_[0] = 0;
+    for (std::size_t i = 0; i < np; ++i) fluidBefore_[i + 1] = fluidBefore_[i] + (type[i] == 0 ? 1 : 0);
+    const std::uint32_t* fluidBefore = fluidBefore_.data();
     const auto cellIndex = [&](int a, double q) {
       return std::clamp(int(std::floor((q - o[std::size_t(a)]) * invL)), 0, ng[std::size_t(a)] - 1);
     };
@@ -361,6 +367,7 @@ class Interactions final : public ForceModel {
           (std::size_t(cz) * std::size_t(ng[1]) + std::size_t(cy)) * std::size_t(ng[0]) + std::size_t(cx));
       GhostNodeMoments<Dim> mom;
       cells.forEachRange(cell, [&](std::uint32_t b, std::uint32_t e) {
+        if (fluidBefore[e] == fluidBefore[b]) return;
         for (std::uint32_t j = b; j < e; ++j) {
           if (type[j] != 0) continue;
           const double d[3] = {g[0] - px[j], g[1] - py[j], g[2] - pz[j]};
@@ -721,6 +728,7 @@ class Interactions final : public ForceModel {
   Corr corr_;
   Turb turb_;
   std::vector<real> V_, P_, pNew_;
+  std::vector<std::uint32_t> fluidBefore_;  // ghost-node walls: fluid count before each index
   std::array<std::vector<real>, Corr::active ? kSym : 0> Linv_;  // CSPM: L_i^{-1} packed, per particle
   std::array<std::vector<real>, Turb::active ? kSym : 0> tau_;  // SPS: tau_i/rho_i^2 packed (ghosts: owners')
   std::array<std::vector<real>, kGrad ? Dim : 0> gradRho_;      // Antuono: <grad rho>^L_i (2D: x, z)

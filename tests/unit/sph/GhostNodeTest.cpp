@@ -127,6 +127,11 @@ TEST(GhostNode, WallVectorsAreReadOnlyWhereNeeded) {
     EXPECT_NE(w.find("setupCase"), std::string::npos) << w;
   }
   q = ps;
-  EXPECT_NO_THROW(Scheme::create(s)->initialise(q));
+  q.field("toWallZ").back() = real(0.015);
+  auto scheme = Scheme::create(s);
+  EXPECT_NO_THROW(scheme->initialise(q));
   EXPECT_TRUE(q.hasField("toWallZ"));
+  // MPI halo: the kernel's support and the skin, plus the farthest mirror (2 x 0.015 m).
+  const double h = s.h(), skin = 2 * h * s.neighbourSkin;
+  EXPECT_NEAR(scheme->haloWidth(), 2 * h + skin + 0.03, 1e-7);
 }
