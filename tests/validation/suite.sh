@@ -47,7 +47,8 @@ setModels() {
 # setWindow FROM TO: the regular waves' analysis window (the tutorial's reflection and gauges, 10-20 s).
 setWindow() { sed -i "s/window          (10 20);/window          ($1 $2);/" system/controlDict; }
 # setCfl CFL: the tutorial's cflNumber 0.2 replaced. setWalls dfp: the modified DBC with
-# densityFromPressure yes (the column beside a vertical wall free, docs/departures.md); paper: as is.
+# densityFromPressure yes (the column beside a vertical wall free, docs/departures.md); ghost:
+# ghostNodeDBC (docs/boundaries.md); paper: as is.
 setCfl() { sed -i "s/^    cflNumber  *0.2;/    cflNumber   $1;/" constant/sphProperties; }
 # setViscosity laminar|artificial: the laminar term of Eq. 12 (nu of physicalProperties), or
 # Monaghan's artificial viscosity with alpha 0.01, in place of the tutorial's.
@@ -66,7 +67,8 @@ setWalls() {
   case $1 in
     paper) ;;
     dfp) sed -i 's/^    beta  *0.7;/    beta        0.7;\n    densityFromPressure yes;/' constant/sphProperties ;;
-    *) echo "setWalls: paper or dfp, not '$1'" >&2; return 1 ;;
+    ghost) sed -i 's/^\(    type  *\)modifiedDBC;/\1ghostNodeDBC;/; /^    beta  *[0-9.]*;/d' constant/sphProperties ;;
+    *) echo "setWalls: paper, dfp or ghost, not '$1'" >&2; return 1 ;;
   esac
 }
 
@@ -260,19 +262,27 @@ cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's
   # modified DBC as the paper) or dfp (densityFromPressure yes). With the paper's walls the
   # fluid column beside a vertical wall is pinned (docs/departures.md), so the symmetry wall is
   # not a symmetry plane; dfp frees it.
+  # ghost (ghostNodeDBC) frees it too (docs/boundaries.md: the standing wave's wall column 1.00
+  # of the centre's with laminar viscosity).
   # The cylinder comes first in setupDict, so that the wall keeps its particles inside it: else
   # the fluid leaks through the seam where the cylinder meets the symmetry wall. Artificial
-  # viscosity (alpha 0.01) and the cylinder on the bed, as these runs were made (session 11)
-  local dx=$1 cfl=$2 wall=$3 c H tol f=system/setupDict
+  # viscosity (alpha 0.01) and the cylinder on the bed, as these runs were made (session 11),
+  # unless cylinderVisc=laminar and cylinderFoot=throughBed (the tutorial's now) come before it;
+  # they add -laminar and -throughBed to the label.
+  local dx=$1 cfl=$2 wall=$3 c H tol f=system/setupDict label foot=(setCylinderOnBed)
   shift 3
+  [ "${cylinderFoot:-onBed}" = onBed ] || foot=()
   for c in "$@"; do
     cylinderCase "$c"
-    run verticalCylinder3D-half "case$c-dx$dx-cfl$cfl-$wall" verticalCylinder3D "setKey $f dx $dx" \
+    label=case$c-dx$dx-cfl$cfl-$wall
+    [ "${cylinderVisc:-artificial}" = artificial ] || label=$label-$cylinderVisc
+    [ "${cylinderFoot:-onBed}" = onBed ] || label=$label-$cylinderFoot
+    run verticalCylinder3D-half "$label" verticalCylinder3D "setKey $f dx $dx" \
       "sed -i 's/(12.1  5.1  1.5)/(12.1  2.6  1.5)/; s/(12 5 0.8)/(12 2.5 0.8)/; s/(0.2 5 0.8)/(0.2 2.5 0.8)/' $f" \
       "sed -i 's/(12 5 \$depth)/(12 2.5 \$depth)/' $f" "sed -i 's/ 2.5) (/ 2.4) (/g' system/controlDict" \
       "perl -0pi -e 's/(geometry\n\{\n)(.*?)(    cylinder[^\n]*\n    \{.*?\n    \}\n)/\$1\$3\$2/s' $f" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
-      "setCfl $cfl" "setWalls $wall" "setViscosity artificial" setCylinderOnBed || continue
+      "setCfl $cfl" "setWalls $wall" "setViscosity ${cylinderVisc:-artificial}" "${foot[@]}" || continue
     check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --factor 2 --json ../metrics.json $tol
   done
 }
@@ -359,6 +369,7 @@ levelRuns() {  # LEVEL: the level's runs
       cylinderHalf 0.05 0.4 dfp A
       cylinderCases 0.035 0.4 A
       cylinderHalf 0.05 0.4 paper A
+      cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
       breakwaterCases 0.027778 0.4 dfp
       breakwaterCases 0.02
       stability sloshingTank2D sloshingTank2D 10 0.01
