@@ -4,7 +4,8 @@
 # dx 0.05, two periods. With the paper's modified DBC the wall particles' own density keeps
 # the compression of the water that rose past them, and the column next to each wall is held
 # (amplitude about half the centre's); with densityFromPressure yes it moves with the rest:
-# its amplitude within 15 % of the centre column's, and the centre's within 20 % of 5 cm.
+# its amplitude within 15 % of the centre column's, and the centre's within 20 % of 5 cm; so it
+# does with ghostNodeDBC walls and laminar viscosity.
 . "$(dirname "$0")/common.sh.inc"
 run() {  # NAME [sed on sphProperties]
   freshCase "wallColumn3D/$1" standingWave2D
@@ -41,12 +42,17 @@ run paper
 read -r wallP centreP < amplitudes.txt
 run densityFromPressure 's/    beta        0.7;/    beta        0.7;\n    densityFromPressure yes;/'
 read -r wallD centreD < amplitudes.txt
+# Ghost-node walls (docs/boundaries.md) with the laminar term instead of the artificial viscosity
+# (whose wall pairs drag the column: 0.73 of the centre with it, session 19).
+run ghostNodeLaminar 's/^\(    type  *\)modifiedDBC;/\1ghostNodeDBC;/; /^    beta  *0.7;/d; s/type        artificial;/type        laminar;/'
+read -r wallG centreG < amplitudes.txt
 $PY -c "
 import sys
-wp, cp, wd, cd = map(float, sys.argv[1:])
+wp, cp, wd, cd, wg, cg = map(float, sys.argv[1:])
 ok = wd >= 0.85 * cd and abs(cd / 0.05 - 1) <= 0.2
-print('wallColumn3D: paper %.2f of the centre (held), densityFromPressure %.2f; centre %.4f m against 0.05' % (wp / cp, wd / cd, cd))
+okG = wg >= 0.85 * cg and abs(cg / 0.05 - 1) <= 0.2
+print('wallColumn3D: paper %.2f of the centre (held), densityFromPressure %.2f, ghostNodeDBC (laminar) %.2f; centre %.4f and %.4f m against 0.05' % (wp / cp, wd / cd, wg / cg, cd, cg))
 if wp >= 0.8 * cp: print('  note: the paper setting no longer holds the wall column')
-sys.exit(0 if ok else 1)
-" "$wallP" "$centreP" "$wallD" "$centreD" || fail "the wall column with densityFromPressure"
+sys.exit(0 if ok and okG else 1)
+" "$wallP" "$centreP" "$wallD" "$centreD" "$wallG" "$centreG" || fail "the wall column with densityFromPressure or ghostNodeDBC"
 echo "wallColumn3D: OK"
