@@ -19,15 +19,7 @@ steps=$(grep -o "End of run: [0-9]* steps" log.wcsphSolver | grep -o "[0-9]*")
 [ "$steps" -ge 200 ] || fail "only $steps steps: the comparison needs 200"
 for n in 2 3; do
   cd ../p$n
-  printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains %d;\nmethod slab;\n' $n > system/decomposeParDict
-  decomposeCase > log.decomposeCase 2>&1 || fail "decomposeCase ($n): $(tail -3 log.decomposeCase)"
-  timeout 300 mpirun --oversubscribe -np $n wcsphSolver -parallel > log.wcsphSolver 2>&1 ||
-    fail "$n processes: $(tail -5 log.wcsphSolver)"
-  grep -q "$steps steps" log.wcsphSolver || fail "$n processes took other steps than the serial $steps"
-  reconstructCase > log.reconstructCase 2>&1 || fail "reconstructCase failed"
-  echo "== $n processes, $steps steps"
-  $PY "$checks/compareParticles.py" --tol 1e-6 "$base/0.04/particles.h5" 0.04/particles.h5 ||
-    fail "$n processes differ from the serial run"
+  slabRun $n "$steps" "$base" 0.04
   $PY - "$base/0.04/particles.h5" 0.04/particles.h5 <<'P' || fail "$n processes: nuT differs"
 import sys
 import h5py, numpy as np

@@ -14,12 +14,17 @@
 using namespace sph;
 using namespace sph::test;
 
+namespace {
+// A pile through the bed of a tank, water below a level (the fill rule and the wall vectors).
+const char* const pileInTank =
+    "dimension 3; dx 0.02; geometry {"
+    " pile { type cylinder; role structure; point1 (0.5 0.3 -0.1); point2 (0.5 0.3 0.6); radius 0.1; }"
+    " tank { type box; role wall; min (0 0 0); max (1 0.6 0.5); open (zMax); }"
+    " water { type box; role fluid; min (0 0 0); max (1 0.6 0.5); level 0.34; } }";
+}  // namespace
+
 TEST(CaseFeatures, FluidBelowLevelMinusStructuresWithHydrostaticDensity) {
-  auto r = buildFrom(
-      "dimension 3; dx 0.02; geometry {"
-      " pile { type cylinder; role structure; point1 (0.5 0.3 -0.1); point2 (0.5 0.3 0.6); radius 0.1; }"
-      " tank { type box; role wall; min (0 0 0); max (1 0.6 0.5); open (zMax); }"
-      " water { type box; role fluid; min (0 0 0); max (1 0.6 0.5); level 0.34; } }");
+  auto r = buildFrom(pileInTank);
   const ParticleStore& ps = r.particles;
   const double B = r.c0 * r.c0 * 1000 / 7;
   std::size_t fluid = 0;
@@ -150,11 +155,7 @@ TEST(CaseFeatures, SurfaceIn2DIsItsSectionByTheYZeroPlane) {
 // Particles whose mirrors would leave that space (the pile's below the bed and above the tank's
 // top, the bed's under the pile) carry none.
 TEST(CaseFeatures, WallVectorsReachTheSurfaceAndMirrorIntoTheWater) {
-  auto r = buildFrom(
-      "dimension 3; dx 0.02; geometry {"
-      " pile { type cylinder; role structure; point1 (0.5 0.3 -0.1); point2 (0.5 0.3 0.6); radius 0.1; }"
-      " tank { type box; role wall; min (0 0 0); max (1 0.6 0.5); open (zMax); }"
-      " water { type box; role fluid; min (0 0 0); max (1 0.6 0.5); level 0.34; } }");
+  auto r = buildFrom(pileInTank);
   const ParticleStore& ps = r.particles;
   ASSERT_TRUE(ps.hasField("toWallX") && ps.hasField("toWallY") && ps.hasField("toWallZ"));
   const auto& wx = ps.field("toWallX");
