@@ -74,20 +74,12 @@ void CellList::build(const ParticleStore& ps, int dim, double cellSize) {
 
   // Cell key of each particle.
   key_.resize(np);
-  const int nx = n_[0], ny = n_[1], nz = n_[2];
-  const double ox = origin_[0], oy = origin_[1], oz = origin_[2], il = invL_;
   const double* px = ps.x.data();
   const double* py = ps.y.data();
   const double* pz = ps.z.data();
   std::uint32_t* key = key_.data();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < np; ++i) {
-    const int cx = std::min(int((px[i] - ox) * il), nx - 1);
-    const int cz = std::min(int((pz[i] - oz) * il), nz - 1);
-    const int cy = dim == 3 ? std::min(int((py[i] - oy) * il), ny - 1) : 0;
-    key[i] = std::uint32_t((std::size_t(cz) * std::size_t(ny) + std::size_t(cy)) * std::size_t(nx) +
-                           std::size_t(cx));
-  }
+  for (std::size_t i = 0; i < np; ++i) key[i] = cellAt(px[i], py[i], pz[i]);
 
   // Stable counting sort, owned particles and ghosts (the store's last ps.ghosts) apart, so
   // that ghosts stay the last block of the store.

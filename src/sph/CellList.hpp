@@ -18,6 +18,7 @@
 // Periodic boundaries (later): forEachRange is the one place to wrap a row at the grid edge;
 // it would emit the wrapped part as a further range with its image shift.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -54,6 +55,17 @@ class CellList {
   std::array<int, 3> coords(std::uint32_t cell) const;
   // Centre of a cell (2D: y = 0).
   std::array<double, 3> centre(std::uint32_t cell) const;
+  // The cell holding a point (clamped into the grid; 2D: y ignored): a particle's own cell, or
+  // the one whose ranges hold a point's neighbours within L (a wall's mirror, a probe).
+  std::uint32_t cellAt(double x, double y, double z) const {
+    const auto index = [&](int d, double q) {
+      const double c = std::floor((q - origin_[std::size_t(d)]) * invL_);
+      return c <= 0 ? 0 : c >= n_[std::size_t(d)] - 1 ? n_[std::size_t(d)] - 1 : int(c);
+    };
+    const int cx = index(0, x), cz = index(2, z), cy = dim_ == 3 ? index(1, y) : 0;
+    return std::uint32_t((std::size_t(cz) * std::size_t(n_[1]) + std::size_t(cy)) * std::size_t(n_[0]) +
+                         std::size_t(cx));
+  }
 
   // Calls f(begin, end) for each of the contiguous candidate ranges of a cell: rows
   // (x-1..x+1) at each (z) or (y, z) offset, clipped at the grid; empty rows are skipped.

@@ -340,34 +340,19 @@ class Interactions final : public ForceModel {
     const double *px = ps.x.data(), *py = ps.y.data(), *pz = ps.z.data();
     const real *m = ps.mass.data(), *rho = ps.rho.data();
     real* drho = rates.drho.data();
-    const auto& o = cells.origin();
-    const auto& ng = cells.gridSize();
-    const double invL = 1.0 / cells.cellSize(), sup2 = 4 * prm_.h * prm_.h;
+    const double sup2 = 4 * prm_.h * prm_.h;
     const Kernel<Dim, double> ker(prm_.h);
     const TaitEOS eos = prm_.eos;
     const double minDet = prm_.ghostMinDeterminant;
     pNew_.resize(np);
     real* rhoNew = pNew_.data();
-    // Fluid particles before each index (the store is sorted by cell): candidate ranges without
-    // fluid (walls above the water, their mirrors in the air) are skipped whole.
-    fluidBefore_.resize(np + 1);
-    fluidBefore_[0] = 0;
-    for (std::size_t i = 0; i < np; ++i) fluidBefore_[i + 1] = fluidBefore_[i] + (type[i] == 0 ? 1 : 0);
-    const std::uint32_t* fluidBefore = fluidBefore_.data();
-    const auto cellIndex = [&](int a, double q) {
-      return std::clamp(int(std::floor((q - o[std::size_t(a)]) * invL)), 0, ng[std::size_t(a)] - 1);
-    };
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < nOwned; ++i) {
       rhoNew[i] = rho[i];
       if (type[i] == 0 || (wx[i] == 0 && wy[i] == 0 && wz[i] == 0)) continue;
       const double g[3] = {px[i] + 2.0 * wx[i], py[i] + 2.0 * wy[i], pz[i] + 2.0 * wz[i]};
-      const int cx = cellIndex(0, g[0]), cz = cellIndex(2, g[2]), cy = Dim == 3 ? cellIndex(1, g[1]) : 0;
-      const auto cell = std::uint32_t(
-          (std::size_t(cz) * std::size_t(ng[1]) + std::size_t(cy)) * std::size_t(ng[0]) + std::size_t(cx));
       GhostNodeMoments<Dim> mom;
-      cells.forEachRange(cell, [&](std::uint32_t b, std::uint32_t e) {
-        if (fluidBefore[e] == fluidBefore[b]) return;
+      cells.forEachRange(cells.cellAt(g[0], g[1], g[2]), [&](std::uint32_t b, std::uint32_t e) {
         for (std::uint32_t j = b; j < e; ++j) {
           if (type[j] != 0) continue;
           const double d[3] = {g[0] - px[j], g[1] - py[j], g[2] - pz[j]};
@@ -728,7 +713,6 @@ class Interactions final : public ForceModel {
   Corr corr_;
   Turb turb_;
   std::vector<real> V_, P_, pNew_;
-  std::vector<std::uint32_t> fluidBefore_;  // ghost-node walls: fluid count before each index
   std::array<std::vector<real>, Corr::active ? kSym : 0> Linv_;  // CSPM: L_i^{-1} packed, per particle
   std::array<std::vector<real>, Turb::active ? kSym : 0> tau_;  // SPS: tau_i/rho_i^2 packed (ghosts: owners')
   std::array<std::vector<real>, kGrad ? Dim : 0> gradRho_;      // Antuono: <grad rho>^L_i (2D: x, z)
