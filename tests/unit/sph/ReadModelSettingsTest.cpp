@@ -72,3 +72,18 @@ TEST(ReadModelSettings, Errors) {
   const std::string d = errorOf("kernelCorrection { type CSPM; maxCondition 0; }\n");
   EXPECT_NE(d.find("maxCondition"), std::string::npos) << d;
 }
+
+// The ghost-node walls (docs/boundaries.md): the word, its threshold, and the errors naming the
+// file's line, the key and the valid choices.
+TEST(ReadModelSettings, GhostNodeWalls) {
+  const SchemeSettings s = read("boundary { type ghostNodeDBC; minDeterminant 0.01; }\n");
+  EXPECT_EQ(s.boundary, BoundaryType::ghostNodeDBC);
+  EXPECT_DOUBLE_EQ(s.ghostMinDeterminant, 0.01);
+  EXPECT_DOUBLE_EQ(read("boundary ghostNodeDBC;\n").ghostMinDeterminant, 1e-3);
+  const std::string a = errorOf("boundary { type ghost; }\n");
+  EXPECT_NE(a.find("sphProperties:2"), std::string::npos) << a;
+  EXPECT_NE(a.find("modifiedDBC DBC ghostNodeDBC"), std::string::npos) << a;
+  const std::string b = errorOf("boundary { type ghostNodeDBC; minDeterminant -1; }\n");
+  EXPECT_NE(b.find("minDeterminant"), std::string::npos) << b;
+  EXPECT_NE(b.find("> 0"), std::string::npos) << b;
+}
