@@ -99,6 +99,7 @@ CASES = {
         title="SPHERIC Test 2 (3D dam break on a box)", against="MARIN's experiment, gauges H2 and H4",
         error=("H2Rms", "H2 water height RMS difference [m]", 1),
         columns=[("H2Rms", "H2 RMS [m]", "{:.4f}"), ("H4Rms", "H4 RMS [m]", "{:.4f}"),
+                 ("H2Nrms", "H2 RMS / range", "{:.1%}"), ("H4Nrms", "H4 RMS / range", "{:.1%}"),
                  ("H2MeanError", "H2 mean", "{:+.1%}"), ("H4MeanError", "H4 mean", "{:+.1%}"),
                  ("p1PeakTimeError", "P1 first peak time", "{:+.1%}")],
         plots=["waterLevel.png"]),

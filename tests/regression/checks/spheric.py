@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """SPHERIC Test 2 (dam break on a box, issue 3): water heights H2 (x = 0.992 m) and H4
 (x = 2.638 m) from postProcessing/waterLevel/*/surfaceElevation.dat against the experiment.
-Prints the RMS difference, the arrival time at H2, the mean heights and the time of P1's first
+Prints the RMS difference (also over the experiment's range in the window), the arrival time at H2, the mean heights and the time of P1's first
 peak (postProcessing/obstaclePressure); fails only if the run did not reach --end (a blow-up).
 
 usage: spheric.py CASE [--end 2] [--plot out.png]"""
@@ -41,7 +41,10 @@ for name in expH:
     rms = np.sqrt(np.mean((s - e) ** 2))
     figures[name.split()[0] + "Rms"] = float(rms)
     figures[name.split()[0] + "MeanError"] = float(s.mean() / e.mean() - 1)
-    print(f"  {name}: RMS difference {rms:.4f} m over 0..{min(tEnd, a.end):g} s; mean height sim {s.mean():.4f} m,"
+    # normalised RMS difference: over the experiment's range in the window (its max, from a dry bed)
+    figures[name.split()[0] + "Nrms"] = float(rms / np.ptp(e))
+    print(f"  {name}: RMS difference {rms:.4f} m over 0..{min(tEnd, a.end):g} s ({100 * rms / np.ptp(e):.1f} % of the"
+          f" experiment's range); mean height sim {s.mean():.4f} m,"
           f" experiment {e.mean():.4f} m; max sim {s.max():.3f}, experiment {e.max():.3f} m")
 arr = lambda t, h: t[np.argmax(h > 0.02)] if np.any(h > 0.02) else float("nan")
 print(f"  arrival at H2 (h > 0.02 m): sim {arr(sim[:, 0], sim[:, 2]):.3f} s, experiment {arr(exp[:, 0], exp[:, 10]):.3f} s")
