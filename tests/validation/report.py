@@ -96,13 +96,15 @@ CASES = {
         title="The breakwater's basin without it (the contrast)", against="stability", error=(None, "", 1),
         columns=[]),
     "damBreak3D": dict(
-        title="SPHERIC Test 2 (3D dam break on a box)", against="MARIN's experiment, gauges H2 and H4",
+        title="SPHERIC Test 2 (3D dam break on a box)", against="MARIN's experiment, gauges H1-H4 (H2 and H4: issue 8's 10 %) and the box's pressures P1-P8",
         error=("H2Rms", "H2 water height RMS difference [m]", 1),
         columns=[("H2Rms", "H2 RMS [m]", "{:.4f}"), ("H4Rms", "H4 RMS [m]", "{:.4f}"),
                  ("H2Nrms", "H2 RMS / range", "{:.1%}"), ("H4Nrms", "H4 RMS / range", "{:.1%}"),
                  ("H2MeanError", "H2 mean", "{:+.1%}"), ("H4MeanError", "H4 mean", "{:+.1%}"),
-                 ("p1PeakTimeError", "P1 first peak time", "{:+.1%}")],
-        plots=["waterLevel.png"]),
+                 ("H1Nrms", "H1 RMS / range", "{:.1%}"), ("H3Nrms", "H3 RMS / range", "{:.1%}"),
+                 ("p1PeakTimeError", "P1 first peak time", "{:+.1%}"),
+                 ("P1MeanError", "P1 mean 0.5 s on", "{:+.1%}")],
+        plots=["waterLevel.png", "pressure.png"]),
     "plungingBreaker2D": dict(
         title="Plunging breaker on a 1:10 beach, 2D (stability)", against="stability only",
         error=(None, "", 1), columns=[]),

@@ -318,7 +318,8 @@ sphericLadder() {  # END DX...
   for dx in "$@"; do
     run damBreak3D "dx$dx-${end}s" damBreak3D "setKey system/setupDict dx $dx" "setKey system/controlDict endTime $end" \
       "setKey system/controlDict writeInterval 0.1" || continue
-    check $PY "$checks/spheric.py" . --end "$end" --json ../metrics.json --plot ../waterLevel.png
+    check $PY "$checks/spheric.py" . --end "$end" --json ../metrics.json --plot ../waterLevel.png \
+      --pressure-plot ../pressure.png
   done
 }
 
