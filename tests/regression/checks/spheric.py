@@ -11,7 +11,8 @@ mean heights; the arrival (h > 0.02 m). Pressures: the arrival (p first above a 
 experiment's largest pressure at that sensor, so the same level in Pa for both), the time of the
 first impact's peak on the face (P1-P4: the largest pressure before 1 s; its size is an acoustic
 spike of the weakly compressible model, so only the time is compared), and the mean pressure
-over 0.5 s..--end (the wetted load after the impact) against the experiment's. Fails only if the
+over 0.5 s..--end (the wetted load after the impact) against the experiment's; a sensor the
+experiment's water has not reached by --end (below 500 Pa) gets neither. Fails only if the
 run did not reach --end (a blow-up).
 
 usage: spheric.py CASE [--end 2] [--plot heights.png] [--pressure-plot pressure.png] [--json FILE]"""
@@ -70,9 +71,12 @@ if P is not None:
     for k in range(8):
         name, ps, pe = f"P{k + 1}", Pw[:, k + 1], Ew[:, k + 1]
         level = 0.2 * pe.max()
-        ta, te = arr(Pw[:, 0], ps, level), arr(Ew[:, 0], pe, level)
-        figures[name + "ArrivalError"] = float(ta - te)
-        line = f"  {name}: arrival (p > {level:.0f} Pa) sim {ta:.3f} s, experiment {te:.3f} s ({1000 * (ta - te):+.0f} ms)"
+        if pe.max() > 500:  # wetted in the window (the sensors' noise is about +-50 Pa)
+            ta, te = arr(Pw[:, 0], ps, level), arr(Ew[:, 0], pe, level)
+            figures[name + "ArrivalError"] = float(ta - te)
+            line = f"  {name}: arrival (p > {level:.0f} Pa) sim {ta:.3f} s, experiment {te:.3f} s ({1000 * (ta - te):+.0f} ms)"
+        else:
+            line = f"  {name}: dry in the experiment up to {tMax:g} s"
         if k < 4:  # the face's sensors: the first impact
             first = lambda t, p: t[np.argmax(np.where(t <= 1.0, p, -np.inf))]
             tSim, tExp = first(Pw[:, 0], ps), first(Ew[:, 0], pe)
@@ -81,7 +85,7 @@ if P is not None:
             line += (f"; first peak sim t = {tSim:.3f} s ({ps[Pw[:, 0] <= 1.0].max():.0f} Pa), experiment"
                      f" t = {tExp:.3f} s ({pe[Ew[:, 0] <= 1.0].max():.0f} Pa): {100 * (tSim / tExp - 1):+.1f} %")
         ms, me = Pw[:, 0] >= 0.5, Ew[:, 0] >= 0.5
-        if ms.any() and me.any():
+        if ms.any() and me.any() and pe.max() > 500:
             figures[name + "MeanError"] = float(ps[ms].mean() / pe[me].mean() - 1)
             line += (f"; mean 0.5..{tMax:g} s sim {ps[ms].mean():.0f} Pa, experiment {pe[me].mean():.0f} Pa"
                      f" ({100 * (ps[ms].mean() / pe[me].mean() - 1):+.1f} %)")
