@@ -53,14 +53,13 @@ for name, x, ce, cs in gauges:
     e = exp[window, ce]
     s = np.interp(exp[window, 0], sim[:, 0], sim[:, cs])
     rms = np.sqrt(np.mean((s - e) ** 2))
-    figures[name + "Rms"] = float(rms)
-    figures[name + "Nrms"] = float(rms / np.ptp(e))  # over the experiment's range in the window
-    figures[name + "MeanError"] = float(s.mean() / e.mean() - 1)
+    nrms, meanError = rms / np.ptp(e), s.mean() / e.mean() - 1  # RMS over the experiment's range in the window
+    figures.update({name + "Rms": float(rms), name + "Nrms": float(nrms), name + "MeanError": float(meanError)})
     ta, te = arr(sim[:, 0], sim[:, cs], 0.02), arr(exp[window, 0], e, 0.02)
     wet = "" if name == "H4" else f"; water arrives (h > 0.02 m) at {ta:.3f} s, experiment {te:.3f} s"
-    print(f"  {name} (x = {x} m): RMS difference {rms:.4f} m over 0..{tMax:g} s ({100 * rms / np.ptp(e):.1f} % of the"
+    print(f"  {name} (x = {x} m): RMS difference {rms:.4f} m over 0..{tMax:g} s ({100 * nrms:.1f} % of the"
           f" experiment's range); mean height sim {s.mean():.4f} m, experiment {e.mean():.4f} m"
-          f" ({100 * (s.mean() / e.mean() - 1):+.1f} %); max sim {s.max():.3f}, experiment {e.max():.3f} m{wet}")
+          f" ({100 * meanError:+.1f} %); max sim {s.max():.3f}, experiment {e.max():.3f} m{wet}")
 
 pfile = latest(a.case, "obstaclePressure", "p.dat")
 P = np.loadtxt(pfile, comments="#", ndmin=2) if pfile else None
@@ -68,24 +67,24 @@ if P is not None and (P.shape[0] < 2 or P.shape[1] < 9 or P[0, 0] > 1.0):
     P = None  # a restart's record only, or not the eight sensors
 if P is not None:
     Pw, Ew = P[P[:, 0] <= tMax], exp[window]
+    first = lambda t, p: t[np.argmax(np.where(t <= 1.0, p, -np.inf))]  # the largest pressure before 1 s
     for k in range(8):
         name, ps, pe = f"P{k + 1}", Pw[:, k + 1], Ew[:, k + 1]
-        level = 0.2 * pe.max()
-        if pe.max() > 500:  # wetted in the window (the sensors' noise is about +-50 Pa)
+        level, wetted = 0.2 * pe.max(), pe.max() > 500  # wetted in the window (the noise is about +-50 Pa)
+        if wetted:
             ta, te = arr(Pw[:, 0], ps, level), arr(Ew[:, 0], pe, level)
             figures[name + "ArrivalError"] = float(ta - te)
             line = f"  {name}: arrival (p > {level:.0f} Pa) sim {ta:.3f} s, experiment {te:.3f} s ({1000 * (ta - te):+.0f} ms)"
         else:
             line = f"  {name}: dry in the experiment up to {tMax:g} s"
         if k < 4:  # the face's sensors: the first impact
-            first = lambda t, p: t[np.argmax(np.where(t <= 1.0, p, -np.inf))]
             tSim, tExp = first(Pw[:, 0], ps), first(Ew[:, 0], pe)
             figures[name.lower() + "PeakTime"] = float(tSim)
             figures[name.lower() + "PeakTimeError"] = float(tSim / tExp - 1)
             line += (f"; first peak sim t = {tSim:.3f} s ({ps[Pw[:, 0] <= 1.0].max():.0f} Pa), experiment"
                      f" t = {tExp:.3f} s ({pe[Ew[:, 0] <= 1.0].max():.0f} Pa): {100 * (tSim / tExp - 1):+.1f} %")
         ms, me = Pw[:, 0] >= 0.5, Ew[:, 0] >= 0.5
-        if ms.any() and me.any() and pe.max() > 500:
+        if ms.any() and me.any() and wetted:
             figures[name + "MeanError"] = float(ps[ms].mean() / pe[me].mean() - 1)
             line += (f"; mean 0.5..{tMax:g} s sim {ps[ms].mean():.0f} Pa, experiment {pe[me].mean():.0f} Pa"
                      f" ({100 * (ps[ms].mean() / pe[me].mean() - 1):+.1f} %)")
