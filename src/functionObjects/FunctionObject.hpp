@@ -26,6 +26,7 @@ struct FunctionObjectContext {
   double rho0 = 1000, c0 = 0, gamma = 7, h = 0;
   int dimension = 3;
   double nu = 1e-6;  // laminar kinematic viscosity [m2/s] (viscous forces)
+  Vec3 g{0, 0, -9.81};  // gravity [m/s2] (hydrostatic corrections)
   // The run's processes (MPI): each samples its owned particles (ghosts as neighbours), the
   // results are reduced over all, and process 0 writes. nullptr: serial.
   const Communicator* comm = nullptr;

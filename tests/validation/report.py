@@ -72,6 +72,8 @@ CASES = {
         against="MacCamy & Fuchs (1954), linear diffraction (case B: the excess over it; the paper: 12 % and 15 %)",
         error=("forceError", "|force amplitude / MacCamy-Fuchs - 1|", 1),
         columns=[("forceError", "force", "{:+.1%}"), ("momentError", "moment", "{:+.1%}"),
+                 ("surfaceForceError", "force, pressure over the face", "{:+.1%}"),
+                 ("surfaceMomentError", "moment, pressure over the face", "{:+.1%}"),
                  ("incidentHeightRatio", "H at x = 4 m / H", "{:.3f}"),
                  ("forceErrorIncident", "force (arriving H)", "{:+.1%}"),
                  ("momentErrorIncident", "moment (arriving H)", "{:+.1%}")]),

@@ -274,6 +274,7 @@ int runSolver(const ArgList& args, const Communicator& comm) {
   FunctionObjectContext ctx{cd.root(), start.name, s.rho0, s.c0, s.gamma, s.h(), s.dimension, s.nu0};
   ctx.comm = comm.parallel() ? &comm : nullptr;
   ctx.startTime = start.value;
+  ctx.g = Vec3(s.gravity[0], s.gravity[1], s.gravity[2]);
   for (int d = 0; d < 3; ++d)
     if (periodic.on[std::size_t(d)]) ctx.period[d] = periodic.upper[d] - periodic.lower[d];
   std::vector<std::unique_ptr<FunctionObject>> functions;

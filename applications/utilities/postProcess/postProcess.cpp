@@ -43,6 +43,7 @@ int postProcess(const ArgList& args) {
 
   ParticleStore ps = readParticleFile(cd.timePath(times.front().name) / "particles.h5");  // h, dimension
   FunctionObjectContext ctx{cd.root(), times.front().name, phys.rho0, 0, 7, ps.h, ps.dimension, phys.nu};
+  ctx.g = phys.g;
   // Periodic directions of the run: sample distances to the nearest image.
   if (const auto state = readRunState(cd.timePath(times.front().name));
       state && std::filesystem::exists(cd.constant("sphProperties"))) {

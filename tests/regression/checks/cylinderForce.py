@@ -47,6 +47,9 @@ def main():
                     help="window [s] of the first gauge (x = 4 m): the wave at full height there (from 7 s; group "
                          "speed 1.1 m/s), before the bulk of the cylinder's scattered waves returns (about 10 s)")
     ap.add_argument("--json", default=None)
+    ap.add_argument("--prefix", default="",
+                    help="prefixes the JSON keys (forceError -> PREFIXForceError), so that a second loads object "
+                         "(e.g. --name cylinderPressure, the pressure integrated over the face) adds its own figures")
     a = ap.parse_args()
     F0, M0, _ = ppp.maccamy_fuchs(a.H, a.T, a.d, a.a)
     f = np.loadtxt(latest(a.case, a.name, "force.dat"), comments="#")
@@ -55,7 +58,7 @@ def main():
     Fa = a.factor * amplitude(f[sel, 0], f[sel, 1], a.T)
     Ma = a.factor * amplitude(m[sel, 0], m[sel, 2], a.T)
     ef, em = Fa / F0 - 1, Ma / M0 - 1
-    print("cylinder a = %g m, H = %g m, T = %g s, d = %g m, window %g-%g s" % (a.a, a.H, a.T, a.d, *a.window) +
+    print("%s: " % a.name + "cylinder a = %g m, H = %g m, T = %g s, d = %g m, window %g-%g s" % (a.a, a.H, a.T, a.d, *a.window) +
           (", loads x %g (symmetry)" % a.factor if a.factor != 1 else ""))
     print("  force amplitude  %.3f N   MacCamy & Fuchs %.3f N    %+.1f %%" % (Fa, F0, 100 * ef))
     print("  moment amplitude %.3f N m MacCamy & Fuchs %.3f N m  %+.1f %%" % (Ma, M0, 100 * em))
@@ -71,8 +74,11 @@ def main():
               " force %+.1f %%, moment %+.1f %%" % (*a.incident, Hin, Hin / a.H, 100 * extra["forceErrorIncident"],
                                                    100 * extra["momentErrorIncident"]))
     ok = a.tol is None or (abs(ef) <= a.tol and abs(em) <= a.tol)
-    metrics.save(a.json, forceError=ef, momentError=em, ok=bool(ok), **extra)
-    print("cylinder:", "ok" if ok else "FAILED")
+    figures = dict(forceError=ef, momentError=em, ok=bool(ok), **extra)
+    if a.prefix:
+        figures = {a.prefix + k[0].upper() + k[1:]: v for k, v in figures.items()}
+    metrics.save(a.json, **figures)
+    print("%s:" % a.name, "ok" if ok else "FAILED")
     return 0 if ok else 1
 
 

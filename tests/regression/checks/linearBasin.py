@@ -183,6 +183,9 @@ def main():
     ap.add_argument("--first", type=float, default=7.8, help="the first period tabulated starts here [s]")
     ap.add_argument("--case", default=None, help="a verticalCylinder3D run: its force against this theory")
     ap.add_argument("--window", type=float, nargs=2, default=(9.0, 13.0))
+    ap.add_argument("--force", default="cylinder",
+                    help="with --case: the function object whose force.dat is read (cylinder: on the boundary "
+                         "particles; cylinderPressure: the pressure integrated over the face)")
     ap.add_argument("--harmonic", action="store_true",
                     help="per period, the first harmonic's amplitude (for a noisy run) instead of half the range")
     ap.add_argument("--surface", action="store_true", help="with --case: the water's rise and fall beside the cylinder")
@@ -207,7 +210,7 @@ def main():
            for name, s0 in SECTORS for ring in RINGS]
     run, gauges, probes = None, [], []
     if a.case:
-        f = np.loadtxt(record(a.case, "cylinder", "force.dat", "", "forces object 'cylinder'"), comments="#", ndmin=2)
+        f = np.loadtxt(record(a.case, a.force, "force.dat", "", "function object '%s'" % a.force), comments="#", ndmin=2)
         run = (f[:, 0], f[:, 1])
         if a.gauges or a.phase:
             gpath = record(a.case, "surfaceElevation", "surfaceElevation.dat", "--gauges: ", "surfaceElevation object")

@@ -33,7 +33,7 @@ inline void addBlock(ParticleStore& ps, const Vec3& min, const Vec3& max, double
 inline FunctionObjectContext context(const TempCase& tc, int dim, double h) {
   FunctionObjectContext ctx;
   ctx.caseRoot = tc.dir();
-  ctx.startTimeName = "0";
+  ctx.startTimeName.assign(1, '0');  // (assign: g++ 12 -Wrestrict misfires on = "0" here)
   ctx.h = h;
   ctx.dimension = dim;
   return ctx;
