@@ -24,8 +24,15 @@ SurfacePressureForces::SurfacePressureForces(const std::string& name, const Dict
                "expected a sub-dictionary: surface { type cylinder; point1 (..); point2 (..); radius r; }");
   s_ = cylinderSurface(dict.subDict("surface"), dimension_, spacing);
   cofr_ = dict.getVectorOr("CofR", cofr_);
+  offset_ = dict.getScalarOr("offset", 0.0);
+  if (!(offset_ >= 0 && offset_ < 2 * h_))
+    dict.error("offset", "expected an offset in [0, 2h) = [0, " + std::to_string(2 * h_) + ") m, got " +
+                             std::to_string(offset_));
   lo_ = Vec3::Constant(1e300), hi_ = Vec3::Constant(-1e300);
-  for (const Vec3& r : s_.points) lo_ = lo_.cwiseMin(r), hi_ = hi_.cwiseMax(r);
+  for (std::size_t k = 0; k < s_.points.size(); ++k) {
+    const Vec3 c = s_.points[k] + offset_ * s_.normals[k];
+    lo_ = lo_.cwiseMin(c), hi_ = hi_.cwiseMax(c);
+  }
   lo_ -= Vec3::Constant(2 * h_), hi_ += Vec3::Constant(2 * h_);
   p_.assign(s_.points.size(), 0.0);
   if (!writes()) return;
@@ -79,7 +86,8 @@ void SurfacePressureForces::accumulate(const ParticleStore& ps, std::vector<doub
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < npts; ++k) {
     const Vec3& rs = s_.points[std::size_t(k)];
-    const long c0 = cellOf(rs.x(), rs.y(), rs.z());
+    const Vec3 rc = rs + offset_ * s_.normals[std::size_t(k)];  // the kernel's centre
+    const long c0 = cellOf(rc.x(), rc.y(), rc.z());
     const long cx = c0 % nc[0], cy = (c0 / nc[0]) % nc[1], cz = c0 / (nc[0] * nc[1]);
     double sw = 0, swp = 0;
     for (long kz = std::max(0L, cz - 1); kz <= std::min(nc[2] - 1, cz + 1); ++kz)
@@ -88,12 +96,12 @@ void SurfacePressureForces::accumulate(const ParticleStore& ps, std::vector<doub
           const std::size_t c = std::size_t((kz * nc[1] + ky) * nc[0] + kx);
           for (std::size_t n = start[c]; n < start[c + 1]; ++n) {
             const std::size_t j = sorted[n];
-            const Vec3 d(rs.x() - ps.x[j], Dim == 2 ? 0.0 : rs.y() - ps.y[j], rs.z() - ps.z[j]);
-            const double r2 = d.squaredNorm();
+            const Vec3 rj(ps.x[j], Dim == 2 ? 0.0 : ps.y[j], ps.z[j]);
+            const double r2 = (rc - rj).squaredNorm();
             if (r2 >= sup2) continue;
             const double rho = ps.rho[j], w = double(ps.mass[j]) / rho * kernel.W(std::sqrt(r2));
             sw += w;
-            swp += w * (double(ps.p[j]) + rho * g.dot(d));  // Eq. 15: r_kj = r_s - r_j
+            swp += w * (double(ps.p[j]) + rho * g.dot(rs - rj));  // Eq. 15: r_kj = r_s - r_j
           }
         }
     sums[2 * std::size_t(k)] = sw;

@@ -15,8 +15,12 @@
 //   NAME { type surfacePressureForces; surface { type cylinder; point1 (..); point2 (..);
 //          radius r; } CofR (0 0 0); spacing 0.02; writeInterval 0.01; }
 //
-// `spacing` (default h/3) sets the points' spacing. Writes postProcessing/NAME/<startTime>/
-// force.dat and moment.dat: Time x y z (the pressure's load; per metre of width in 2D).
+// `spacing` (default h/3) sets the points' spacing. `offset` (default 0, below 2h) centres each
+// kernel sum that far out along the normal, in the fluid beyond the wall's disordered first
+// layer, and still carries the hydrostatic part to the face: the dynamic part is then read
+// there, which a fixed wall's zero normal gradient allows to second order in the offset. Writes
+// postProcessing/NAME/<startTime>/ force.dat and moment.dat: Time x y z (the pressure's load; per metre of
+// width in 2D).
 #include <fstream>
 #include <vector>
 
@@ -46,7 +50,7 @@ class SurfacePressureForces : public FunctionObject {
 
   SurfaceSamples s_;
   Vec3 cofr_{0, 0, 0}, lo_, hi_, F_{0, 0, 0}, M_{0, 0, 0};
-  double h_ = 0;
+  double h_ = 0, offset_ = 0;
   int dimension_ = 3;
   std::vector<double> p_;
   std::ofstream force_, moment_;

@@ -78,6 +78,38 @@ TEST(SurfacePressureForces, PotentialFlowLoadOnACylinderUnderASurface3D) {
   }
 }
 
+// The same flow read one particle out (offset dx): the potential's pressure there is
+// (a + delta + a^2/(a + delta)) / (2a) = 1.008 of the face's, the hydrostatic part still exact.
+// Measured +0.87 % (force) and +1.27 % (moment); tolerance 2 %.
+TEST(SurfacePressureForces, OffsetReadsTheDynamicPartOutInTheFluid3D) {
+  TempCase tc;
+  const double dx = 0.02, a = 0.15, d = 0.5, A = 2.0, c = -rho0 * A;
+  ParticleStore ps;
+  addBlock(ps, {0, 0, 0}, {1, 1, d}, dx, 3,
+           [&](double x, double y, double) { return std::hypot(x - 0.5, y - 0.5) > a; });
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double rx = ps.x[i] - 0.5, ry = ps.y[i] - 0.5, r = std::hypot(rx, ry), z = ps.z[i];
+    ps.p[i] = real(rho0 * g * (d - z) + c * (r + a * a / r) * (rx / r) * (d - z) / d);
+  }
+  SurfacePressureForces f("cylinder",
+                          objectDict("type cylinder; point1 (0.5 0.5 0); point2 (0.5 0.5 0.8); radius 0.15;",
+                                     "CofR (0.5 0.5 0); offset 0.02;"),
+                          context(tc, 3, 1.5 * dx));
+  f.compute(ps);
+  const double Fx = -c * 2 * pi * a * a * d / 2, My = -c * 2 * pi * a * a * d * d / 6;
+  EXPECT_NEAR(f.force().x(), Fx, 0.02 * Fx);
+  EXPECT_NEAR(f.moment().y(), My, 0.02 * My);
+}
+
+TEST(SurfacePressureForces, OffsetBeyondTheSupportIsRefused) {
+  TempCase tc;
+  EXPECT_THROW(
+      SurfacePressureForces(
+          "s", objectDict("type cylinder; point1 (0 0 0); point2 (0 0 1); radius 0.1;", "offset 0.06;"),
+          context(tc, 3, 0.03)),
+      FatalIOError);
+}
+
 TEST(SurfacePressureForces, UnknownSurfaceTypeListsTheValidOnes) {
   TempCase tc;
   try {
