@@ -14,6 +14,7 @@ setKey system/controlDict endTime 0.1
 setupCase > log.setupCase
 OMP_NUM_THREADS=2 wcsphSolver > log.wcsphSolver 2>&1 || fail "cylinder run: $(tail -5 log.wcsphSolver)"
 [ "$(grep -vc '^#' postProcessing/cylinder/0/force.dat)" -ge 9 ] || fail "no force on the cylinder"
+[ "$(grep -vc '^#' postProcessing/cylinderPressure/0/force.dat)" -ge 9 ] || fail "no pressure integral over the cylinder"
 [ -s postProcessing/surfaceElevation/0/surfaceElevation.dat ] || fail "no gauges"
 for variant in with without; do
   freshCase "verticalBreakwater3D-$variant" verticalBreakwater3D

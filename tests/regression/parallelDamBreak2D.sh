@@ -13,7 +13,8 @@ setKey system/controlDict endTime 0.04
 setKey system/controlDict writeInterval 0.02
 grep -q "^precision" constant/sphProperties && setKey constant/sphProperties precision double ||
   echo "precision double;" >> constant/sphProperties
-# Function objects: gauges (one dry), probes, the load on the left wall.
+# Function objects: gauges (one dry), probes, the load on the left wall, the pressure
+# integrated over a circle in the column (surfacePressureForces).
 $PY - system/controlDict <<'P'
 import sys
 f = sys.argv[1]
@@ -23,6 +24,8 @@ fo = """functions
     gauges { type surfaceElevation; gauges ((0.5 0) (1.1 0) (3 0)); }
     column { type probes; fields (p U); probeLocations ((0.5 0 0.5) (0.9 0 1.5)); }
     leftWall { type forces; patches (tank); region { min (-1 -1 -1); max (0.5 1 5); } CofR (0 0 0); }
+    ring { type surfacePressureForces; surface { type cylinder; point1 (0.5 -1 0.4); point2 (0.5 1 0.4);
+           radius 0.2; } CofR (0 0 0); }
 }
 """
 i = s.index("functions")

@@ -251,6 +251,11 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
       "setCfl $cfl" "${ops[@]}" || continue
     check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --json ../metrics.json $tol
+    # the paper's measure (§6): the pressure integrated over the face (reported, not bounded)
+    if [ -d postProcessing/cylinderPressure ]; then
+      check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --name cylinderPressure --prefix surface \
+        --json ../metrics.json
+    fi
   done
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// forces (DESIGN §7): force and moment of the fluid on boundary particles, integrated over
-// the particles as the paper does: each boundary particle k takes the momentum equation's
-// pair terms (Eq. 12) from its fluid neighbours j,
+// forces (DESIGN §7): force and moment of the fluid on boundary particles, summed over the
+// particles: each boundary particle k takes the momentum equation's pair terms (Eq. 12) from
+// its fluid neighbours j (surfacePressureForces integrates the pressure over the face instead,
+// as the paper's §6 does),
 //   F_k^p = -m_k sum_j m_j (p_k/rho_k^2 + p_j/rho_j^2) grad_k W_kj,
 //   F_k^v =  m_k sum_j 4 nu m_j (r_kj . grad_k W_kj) u_kj / ((rho_k + rho_j)(r_kj^2 + psi^2)),
 // Wendland C2 with the run's h, psi = 0.1 h; F = sum_k F_k, M = sum_k (r_k - CofR) x F_k.
