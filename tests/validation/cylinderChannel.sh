@@ -8,8 +8,10 @@
 # window 6-9.6 s: after the ramped train has reached the cylinder and before its reflection can
 # come back from the paddle. With the cylinder centred, the side walls are the symmetry planes of
 # a row of cylinders 1.5 m apart, so no transverse mode is excited below 2 pi / 1.5 m^-1 > k.
-#   tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
-# Prints linearBasin.py's tables: the force per period and over the window, the gauges, probes.
+#   [delta=D] tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
+# Prints linearBasin.py's tables: the force per period and over the window, the gauges, probes;
+# then the force of the pressure over the face (cylinderPressure). delta=D: the delta-SPH
+# coefficient instead of the tutorial's.
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$1 dx=$2 walls=${3:-paper}
@@ -26,7 +28,7 @@ sed -i "s/^dx .*/dx          $dx;/; s/(12.1  5.1  1.5)/(8.1 1.6 1.5)/; s/(12 5 0
 sed -i 's/(12 5 $depth)/(8 1.5 $depth)/; s/(6.6 2.5 -0.15)/(3.6 0.75 -0.15)/; s/(6.6 2.5 0.8)/(3.6 0.75 0.8)/' $f
 sed -i 's/x0              9;/x0              5;/' constant/waveProperties
 c=system/controlDict
-sed -i 's/^endTime .*/endTime         9.6;/; s/(6.6 2.5 0)/(3.6 0.75 0)/' $c
+sed -i 's/^endTime .*/endTime         9.6;/; s/(6.6 2.5 0)/(3.6 0.75 0)/; s/(6.6 2.5 0.8)/(3.6 0.75 0.8)/' $c
 sed -i 's/((4 2.5) (6.0 2.5) (6.35 2.5) (6.85 2.5) (6.6 2.25) (6.6 0.5))/((2 0.75) (3.0 0.75) (3.35 0.75) (3.85 0.75) (3.6 0.5) (3.6 0.1))/' $c
 sed -i 's/(6.35 2.5 /(3.35 0.75 /g; s/(6.6 2.25 /(3.6 0.5 /g; s/(6.85 2.5 /(3.85 0.75 /g' $c
 if [ "$walls" = dfp ]; then
@@ -34,6 +36,10 @@ if [ "$walls" = dfp ]; then
 elif [ "$walls" = ghost ]; then
   sed -i 's/^\(    type  *\)modifiedDBC;/\1ghostNodeDBC;/; /^    beta  *[0-9.]*;/d' constant/sphProperties
   grep -q ghostNodeDBC constant/sphProperties || { echo "cylinderChannel.sh: no modifiedDBC entry to replace" >&2; exit 1; }
+fi
+if [ -n "${delta:-}" ]; then
+  sed -i "s/^\(    delta  *\)[0-9.]*;/\1$delta;/" constant/sphProperties
+  grep -q "^    delta  *$delta;" constant/sphProperties || { echo "cylinderChannel.sh: no delta entry to set" >&2; exit 1; }
 fi
 grep -q "x0              5;" constant/waveProperties && grep -q "(8 1.5 0.8)" $f && grep -q "(3.6 0.75 0)" $c && grep -q "(3.85 0.75 0.4)" $c || {
   echo "cylinderChannel.sh: the tutorial's dictionaries changed; update the edits" >&2
@@ -44,3 +50,8 @@ wcsphSolver > log.wcsphSolver 2>&1
 grep "End of run" -A1 log.wcsphSolver
 $PY "$root/tests/regression/checks/linearBasin.py" --case . --width 1.5 --length 8 --centre 3.6 0.75 --sponge 5 \
   --end 9.6 --first 3.6 --window 6 9.6 --gauges --probes --phase
+if [ -d postProcessing/cylinderPressure ]; then
+  echo "the pressure integrated over the face (cylinderPressure):"
+  $PY "$root/tests/regression/checks/linearBasin.py" --case . --width 1.5 --length 8 --centre 3.6 0.75 --sponge 5 \
+    --end 9.6 --first 3.6 --window 6 9.6 --phase --force cylinderPressure
+fi

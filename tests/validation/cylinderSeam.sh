@@ -36,6 +36,7 @@ for a, b in (("max (12.1  5.1  1.5);", "max (1.3  1.3  1.5);"), ("max     (12 5 
 open("system/setupDict", "w").write(s)
 c = open("system/controlDict").read()
 c = re.sub(r"endTime\s+[0-9.]+;", "endTime         4;", c).replace("CofR            (6.6 2.5 0);", "CofR            (0.6 0.6 0);")
+c = c.replace("(6.6 2.5 0);", "(0.6 0.6 0);").replace("(6.6 2.5 0.8);", "(0.6 0.6 0.8);")  # cylinderPressure
 open("system/controlDict", "w").write(re.sub(r"    surfaceElevation .*?\n    \}\n", "", c, flags=re.S))
 P
   setupCase > log.setupCase 2>&1 && OMP_NUM_THREADS=1 wcsphSolver > log.wcsphSolver 2>&1 || echo "$1: failed"
