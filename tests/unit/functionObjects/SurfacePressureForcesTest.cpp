@@ -49,30 +49,42 @@ TEST(SurfacePressureForces, BuoyancyOfASubmergedDisc2D) {
 // Potential flow round a cylinder of radius a in a stream accelerating at A along x, damped
 // linearly to the surface as a wave's pressure is: p = rho g (d - z) + c (r + a^2/r) cos(theta)
 // (d - z)/d with c = -rho A, whose normal gradient vanishes on the face. Its load:
-// F_x = -c 2 pi a^2 d/2 and M_y about the bed -c 2 pi a^2 d^2/6 (Ca = 1). The rings of points
-// above the surface read air. Measured -0.06 % (force) and +0.34 % (moment); tolerance 1 %.
-TEST(SurfacePressureForces, PotentialFlowLoadOnACylinderUnderASurface3D) {
+// F_x = -c 2 pi a^2 d/2 and M_y about the bed -c 2 pi a^2 d^2/6 (Ca = 1).
+struct PotentialFlowCylinder {
+  static constexpr double dx = 0.02, a = 0.15, d = 0.5, c = -rho0 * 2.0;  // A = 2 m/s^2
+  static constexpr double Fx = -c * 2 * pi * a * a * d / 2, My = -c * 2 * pi * a * a * d * d / 6;
   TempCase tc;
-  const double dx = 0.02, a = 0.15, d = 0.5, A = 2.0, c = -rho0 * A;
   ParticleStore ps;
-  addBlock(ps, {0, 0, 0}, {1, 1, d}, dx, 3,
-           [&](double x, double y, double) { return std::hypot(x - 0.5, y - 0.5) > a; });
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const double rx = ps.x[i] - 0.5, ry = ps.y[i] - 0.5, r = std::hypot(rx, ry), z = ps.z[i];
-    ps.p[i] = real(rho0 * g * (d - z) + c * (r + a * a / r) * (rx / r) * (d - z) / d);
+  PotentialFlowCylinder() {
+    addBlock(ps, {0, 0, 0}, {1, 1, d}, dx, 3,
+             [&](double x, double y, double) { return std::hypot(x - 0.5, y - 0.5) > a; });
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const double rx = ps.x[i] - 0.5, ry = ps.y[i] - 0.5, r = std::hypot(rx, ry), z = ps.z[i];
+      ps.p[i] = real(rho0 * g * (d - z) + c * (r + a * a / r) * (rx / r) * (d - z) / d);
+    }
   }
-  SurfacePressureForces f("cylinder",
-                          objectDict("type cylinder; point1 (0.5 0.5 0); point2 (0.5 0.5 0.8); radius 0.15;",
-                                     "CofR (0.5 0.5 0);"),
-                          context(tc, 3, 1.5 * dx));
-  f.compute(ps);
-  const double Fx = -c * 2 * pi * a * a * d / 2, My = -c * 2 * pi * a * a * d * d / 6;
-  EXPECT_NEAR(f.force().x(), Fx, 0.01 * Fx);
-  EXPECT_NEAR(f.moment().y(), My, 0.01 * My);
-  EXPECT_NEAR(f.force().y(), 0.0, 0.005 * Fx);
-  // Above the surface (z > d + 2h) the points read air.
-  for (std::size_t k = 0; k < f.samples().points.size(); ++k) {
-    if (f.samples().points[k].z() > d + 3 * dx) {
+  SurfacePressureForces loads(const std::string& extra) const {
+    SurfacePressureForces f(
+        "cylinder",
+        objectDict("type cylinder; point1 (0.5 0.5 0); point2 (0.5 0.5 0.8); radius 0.15;",
+                   "CofR (0.5 0.5 0); " + extra),
+        context(tc, 3, 1.5 * dx));
+    f.compute(ps);
+    return f;
+  }
+};
+
+// Read at the face; the rings of points above the surface read air. Measured -0.06 % (force)
+// and +0.34 % (moment); tolerance 1 %.
+TEST(SurfacePressureForces, PotentialFlowLoadOnACylinderUnderASurface3D) {
+  using P = PotentialFlowCylinder;
+  const P flow;
+  const SurfacePressureForces f = flow.loads("");
+  EXPECT_NEAR(f.force().x(), P::Fx, 0.01 * P::Fx);
+  EXPECT_NEAR(f.moment().y(), P::My, 0.01 * P::My);
+  EXPECT_NEAR(f.force().y(), 0.0, 0.005 * P::Fx);
+  for (std::size_t k = 0; k < f.samples().points.size(); ++k) {  // above z = d + 2h: air
+    if (f.samples().points[k].z() > P::d + 3 * P::dx) {
       ASSERT_EQ(f.pressure(k), 0.0) << "point " << k;
     }
   }
@@ -82,23 +94,10 @@ TEST(SurfacePressureForces, PotentialFlowLoadOnACylinderUnderASurface3D) {
 // (a + delta + a^2/(a + delta)) / (2a) = 1.008 of the face's, the hydrostatic part still exact.
 // Measured +0.87 % (force) and +1.27 % (moment); tolerance 2 %.
 TEST(SurfacePressureForces, OffsetReadsTheDynamicPartOutInTheFluid3D) {
-  TempCase tc;
-  const double dx = 0.02, a = 0.15, d = 0.5, A = 2.0, c = -rho0 * A;
-  ParticleStore ps;
-  addBlock(ps, {0, 0, 0}, {1, 1, d}, dx, 3,
-           [&](double x, double y, double) { return std::hypot(x - 0.5, y - 0.5) > a; });
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const double rx = ps.x[i] - 0.5, ry = ps.y[i] - 0.5, r = std::hypot(rx, ry), z = ps.z[i];
-    ps.p[i] = real(rho0 * g * (d - z) + c * (r + a * a / r) * (rx / r) * (d - z) / d);
-  }
-  SurfacePressureForces f("cylinder",
-                          objectDict("type cylinder; point1 (0.5 0.5 0); point2 (0.5 0.5 0.8); radius 0.15;",
-                                     "CofR (0.5 0.5 0); offset 0.02;"),
-                          context(tc, 3, 1.5 * dx));
-  f.compute(ps);
-  const double Fx = -c * 2 * pi * a * a * d / 2, My = -c * 2 * pi * a * a * d * d / 6;
-  EXPECT_NEAR(f.force().x(), Fx, 0.02 * Fx);
-  EXPECT_NEAR(f.moment().y(), My, 0.02 * My);
+  using P = PotentialFlowCylinder;
+  const SurfacePressureForces f = P().loads("offset 0.02;");
+  EXPECT_NEAR(f.force().x(), P::Fx, 0.02 * P::Fx);
+  EXPECT_NEAR(f.moment().y(), P::My, 0.02 * P::My);
 }
 
 TEST(SurfacePressureForces, OffsetBeyondTheSupportIsRefused) {
