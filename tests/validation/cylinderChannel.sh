@@ -8,10 +8,10 @@
 # window 6-9.6 s: after the ramped train has reached the cylinder and before its reflection can
 # come back from the paddle. With the cylinder centred, the side walls are the symmetry planes of
 # a row of cylinders 1.5 m apart, so no transverse mode is excited below 2 pi / 1.5 m^-1 > k.
-#   [delta=D] tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
+#   [delta=D] [hCoef=C] tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
 # Prints linearBasin.py's tables: the force per period and over the window, the gauges, probes;
 # then the force of the pressure over the face (cylinderPressure). delta=D: the delta-SPH
-# coefficient instead of the tutorial's.
+# coefficient instead of the tutorial's; hCoef=C: h = C dx instead of the tutorial's 1.5 dx.
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$1 dx=$2 walls=${3:-paper}
@@ -40,6 +40,10 @@ fi
 if [ -n "${delta:-}" ]; then
   sed -i "s/^\(    delta  *\)[0-9.]*;/\1$delta;/" constant/sphProperties
   grep -q "^    delta  *$delta;" constant/sphProperties || { echo "cylinderChannel.sh: no delta entry to set" >&2; exit 1; }
+fi
+if [ -n "${hCoef:-}" ]; then
+  sed -i "s/^hCoef  *[0-9.]*;/hCoef           $hCoef;/" constant/sphProperties
+  grep -q "^hCoef  *$hCoef;" constant/sphProperties || { echo "cylinderChannel.sh: no hCoef entry to set" >&2; exit 1; }
 fi
 grep -q "x0              5;" constant/waveProperties && grep -q "(8 1.5 0.8)" $f && grep -q "(3.6 0.75 0)" $c && grep -q "(3.85 0.75 0.4)" $c || {
   echo "cylinderChannel.sh: the tutorial's dictionaries changed; update the edits" >&2
