@@ -8,10 +8,14 @@
 # window 6-9.6 s: after the ramped train has reached the cylinder and before its reflection can
 # come back from the paddle. With the cylinder centred, the side walls are the symmetry planes of
 # a row of cylinders 1.5 m apart, so no transverse mode is excited below 2 pi / 1.5 m^-1 > k.
-#   [delta=D] [hCoef=C] tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
+#   [delta=D] [hCoef=C] [layers=N] [models='E; ...'] tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
 # Prints linearBasin.py's tables: the force per period and over the window, the gauges, probes;
 # then the force of the pressure over the face (cylinderPressure). delta=D: the delta-SPH
-# coefficient instead of the tutorial's; hCoef=C: h = C dx instead of the tutorial's 1.5 dx.
+# coefficient instead of the tutorial's; hCoef=C: h = C dx instead of the tutorial's 1.5 dx;
+# layers=N: N boundary layers on the walls and the cylinder (wallLayout) instead of 2, the paddle
+# at least N dx thick (grown towards x = 0) and the domain box grown to hold the walls' layers:
+# walls as thick as the kernel's support 2h need N >= 2 hCoef. models: entries appended to
+# constant/sphProperties, e.g. models='kernelCorrection CSPM; turbulence SPS;' (docs/models.md).
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$1 dx=$2 walls=${3:-paper}
@@ -44,6 +48,23 @@ fi
 if [ -n "${hCoef:-}" ]; then
   sed -i "s/^hCoef  *[0-9.]*;/hCoef           $hCoef;/" constant/sphProperties
   grep -q "^hCoef  *$hCoef;" constant/sphProperties || { echo "cylinderChannel.sh: no hCoef entry to set" >&2; exit 1; }
+fi
+if [ -n "${models:-}" ]; then
+  printf '%s\n' "$models" >> constant/sphProperties
+fi
+if [ -n "${layers:-}" ]; then
+  case "$layers" in '' | *[!0-9]*) echo "cylinderChannel.sh: layers '$layers': expected a whole number" >&2; exit 1 ;; esac
+  sed -i "s/^depth .*/&\n\nwallLayout\n{\n    layers      $layers;\n}/" $f
+  # the paddle: from x = 0.2 - max(3, N) dx to 0.2; the domain's lower corner beyond the walls' layers
+  pmin=$(awk -v n="$layers" -v dx="$dx" 'BEGIN { t = (n > 3 ? n : 3) * dx; printf "%.6g", 0.2 - t }')
+  dmin=$(awk -v n="$layers" -v dx="$dx" 'BEGIN { printf "%.6g", -(n + 1) * dx }')
+  dx8=$(awk -v n="$layers" -v dx="$dx" 'BEGIN { printf "%.6g", 8 + (n + 1) * dx }')
+  dy=$(awk -v n="$layers" -v dx="$dx" 'BEGIN { printf "%.6g", 1.5 + (n + 1) * dx }')
+  sed -i "s/min     (0.05 0 0);/min     ($pmin 0 0);/; s/min (-0.1 -0.1 -0.1);/min ($dmin $dmin $dmin);/; s/(8.1 1.6 1.5)/($dx8 $dy 1.5)/" $f
+  grep -q "layers      $layers;" $f && grep -q "min     ($pmin 0 0);" $f && grep -q "min ($dmin $dmin $dmin);" $f && grep -q "($dx8 $dy 1.5)" $f || {
+    echo "cylinderChannel.sh: could not set layers=$layers in $f" >&2
+    exit 1
+  }
 fi
 grep -q "x0              5;" constant/waveProperties && grep -q "(8 1.5 0.8)" $f && grep -q "(3.6 0.75 0)" $c && grep -q "(3.85 0.75 0.4)" $c || {
   echo "cylinderChannel.sh: the tutorial's dictionaries changed; update the edits" >&2
