@@ -8,7 +8,7 @@
 # window 6-9.6 s: after the ramped train has reached the cylinder and before its reflection can
 # come back from the paddle. With the cylinder centred, the side walls are the symmetry planes of
 # a row of cylinders 1.5 m apart, so no transverse mode is excited below 2 pi / 1.5 m^-1 > k.
-#   [delta=D] [hCoef=C] [layers=N] [models='E; ...'] tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
+#   [delta=D] [hCoef=C] [layers=N] [models='E; ...'] [height=H] tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
 # Prints linearBasin.py's tables: the force per period and over the window, the gauges, probes;
 # then the force of the pressure over the face (cylinderPressure). delta=D: the delta-SPH
 # coefficient instead of the tutorial's; hCoef=C: h = C dx instead of the tutorial's 1.5 dx;
@@ -16,6 +16,8 @@
 # at least N dx thick (grown towards x = 0) and the domain box grown to hold the walls' layers:
 # walls as thick as the kernel's support 2h need N >= 2 hCoef. models: entries appended to
 # constant/sphProperties, e.g. models='kernelCorrection CSPM; turbulence SPS;' (docs/models.md).
+# height=H: the wave maker's target height instead of case A's 6 cm; the theory stays case A's
+# (compare with --phase's figures, which are taken against the height that arrives).
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$1 dx=$2 walls=${3:-paper}
@@ -48,6 +50,10 @@ fi
 if [ -n "${hCoef:-}" ]; then
   sed -i "s/^hCoef  *[0-9.]*;/hCoef           $hCoef;/" constant/sphProperties
   grep -q "^hCoef  *$hCoef;" constant/sphProperties || { echo "cylinderChannel.sh: no hCoef entry to set" >&2; exit 1; }
+fi
+if [ -n "${height:-}" ]; then
+  sed -i "s/^\(        height  *\)[0-9.]*;/\1$height;/" constant/waveProperties
+  grep -q "^        height  *$height;" constant/waveProperties || { echo "cylinderChannel.sh: no height entry to set" >&2; exit 1; }
 fi
 if [ -n "${models:-}" ]; then
   printf '%s\n' "$models" >> constant/sphProperties
