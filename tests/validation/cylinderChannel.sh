@@ -51,6 +51,10 @@ if [ -n "${hCoef:-}" ]; then
   sed -i "s/^hCoef  *[0-9.]*;/hCoef           $hCoef;/" constant/sphProperties
   grep -q "^hCoef  *$hCoef;" constant/sphProperties || { echo "cylinderChannel.sh: no hCoef entry to set" >&2; exit 1; }
 fi
+for v in delta hCoef height; do  # numbers, as the dictionaries expect them
+  val=${!v:-}
+  [ -z "$val" ] || [[ "$val" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderChannel.sh: $v '$val': expected a positive number" >&2; exit 1; }
+done
 if [ -n "${height:-}" ]; then
   sed -i "s/^\(        height  *\)[0-9.]*;/\1$height;/" constant/waveProperties
   grep -q "^        height  *$height;" constant/waveProperties || { echo "cylinderChannel.sh: no height entry to set" >&2; exit 1; }
@@ -76,8 +80,8 @@ grep -q "x0              5;" constant/waveProperties && grep -q "(8 1.5 0.8)" $f
   echo "cylinderChannel.sh: the tutorial's dictionaries changed; update the edits" >&2
   exit 1
 }
-setupCase > log.setupCase 2>&1
-wcsphSolver > log.wcsphSolver 2>&1
+setupCase > log.setupCase 2>&1 || { tail -5 log.setupCase >&2; exit 1; }
+wcsphSolver > log.wcsphSolver 2>&1 || { tail -5 log.wcsphSolver >&2; exit 1; }
 grep "End of run" -A1 log.wcsphSolver
 $PY "$root/tests/regression/checks/linearBasin.py" --case . --width 1.5 --length 8 --centre 3.6 0.75 --sponge 5 \
   --end 9.6 --first 3.6 --window 6 9.6 --gauges --probes --phase
