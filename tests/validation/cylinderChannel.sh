@@ -22,6 +22,11 @@ set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$1 dx=$2 walls=${3:-paper}
 case "$walls" in paper | dfp | ghost) ;; *) echo "cylinderChannel.sh: walls '$walls': expected paper, dfp or ghost" >&2; exit 1 ;; esac
+for v in delta hCoef height; do  # checked before DIR is replaced
+  val=${!v:-}
+  [ -z "$val" ] || [[ "$val" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderChannel.sh: $v '$val': expected a positive number" >&2; exit 1; }
+done
+case "${layers:-1}" in '' | *[!0-9]*) echo "cylinderChannel.sh: layers '$layers': expected a whole number" >&2; exit 1 ;; esac
 . "$root/etc/bashrc"
 PY=${PY:-/usr/bin/python3}
 rm -rf "$dir"
@@ -51,10 +56,6 @@ if [ -n "${hCoef:-}" ]; then
   sed -i "s/^hCoef  *[0-9.]*;/hCoef           $hCoef;/" constant/sphProperties
   grep -q "^hCoef  *$hCoef;" constant/sphProperties || { echo "cylinderChannel.sh: no hCoef entry to set" >&2; exit 1; }
 fi
-for v in delta hCoef height; do  # numbers, as the dictionaries expect them
-  val=${!v:-}
-  [ -z "$val" ] || [[ "$val" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderChannel.sh: $v '$val': expected a positive number" >&2; exit 1; }
-done
 if [ -n "${height:-}" ]; then
   sed -i "s/^\(        height  *\)[0-9.]*;/\1$height;/" constant/waveProperties
   grep -q "^        height  *$height;" constant/waveProperties || { echo "cylinderChannel.sh: no height entry to set" >&2; exit 1; }
@@ -63,13 +64,10 @@ if [ -n "${models:-}" ]; then
   printf '%s\n' "$models" >> constant/sphProperties
 fi
 if [ -n "${layers:-}" ]; then
-  case "$layers" in '' | *[!0-9]*) echo "cylinderChannel.sh: layers '$layers': expected a whole number" >&2; exit 1 ;; esac
   sed -i "s/^depth .*/&\n\nwallLayout\n{\n    layers      $layers;\n}/" $f
   # the paddle: from x = 0.2 - max(3, N) dx to 0.2; the domain's lower corner beyond the walls' layers
-  pmin=$(awk -v n="$layers" -v dx="$dx" 'BEGIN { t = (n > 3 ? n : 3) * dx; printf "%.6g", 0.2 - t }')
-  dmin=$(awk -v n="$layers" -v dx="$dx" 'BEGIN { printf "%.6g", -(n + 1) * dx }')
-  dx8=$(awk -v n="$layers" -v dx="$dx" 'BEGIN { printf "%.6g", 8 + (n + 1) * dx }')
-  dy=$(awk -v n="$layers" -v dx="$dx" 'BEGIN { printf "%.6g", 1.5 + (n + 1) * dx }')
+  read -r pmin dmin dx8 dy < <(awk -v n="$layers" -v dx="$dx" 'BEGIN { g = (n + 1) * dx
+    printf "%.6g %.6g %.6g %.6g\n", 0.2 - (n > 3 ? n : 3) * dx, -g, 8 + g, 1.5 + g }')
   sed -i "s/min     (0.05 0 0);/min     ($pmin 0 0);/; s/min (-0.1 -0.1 -0.1);/min ($dmin $dmin $dmin);/; s/(8.1 1.6 1.5)/($dx8 $dy 1.5)/" $f
   grep -q "layers      $layers;" $f && grep -q "min     ($pmin 0 0);" $f && grep -q "min ($dmin $dmin $dmin);" $f && grep -q "($dx8 $dy 1.5)" $f || {
     echo "cylinderChannel.sh: could not set layers=$layers in $f" >&2
