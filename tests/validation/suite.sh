@@ -234,12 +234,15 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # until session 13, so the runs before then are the -artificial ones). cylinderFoot=onBed: the
   # cylinder standing on the bed instead of through it (the tutorial's until session 14: every
   # run before then is an -onBed one). cylinderWalls=dfp: densityFromPressure walls, which let the
-  # fluid beside a vertical wall (here the cylinder's face) rise and fall (docs/departures.md)
+  # fluid beside a vertical wall (here the cylinder's face) rise and fall (docs/departures.md).
+  # cylinderCorrection=D: the CSPM kernel correction (Eq. 3-4) with minDeterminant D (docs/models.md)
   local dx=$1 cfl=$2 c H tol label ops=()
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
   [ "${cylinderFoot:-}" = onBed ] && ops+=(setCylinderOnBed)
   [ "${cylinderWalls:-paper}" = paper ] || ops+=("setWalls $cylinderWalls")
+  [ -z "${cylinderCorrection:-}" ] ||
+    ops+=("echo 'kernelCorrection { type CSPM; minDeterminant $cylinderCorrection; }' >> constant/sphProperties")
   for c in "$@"; do
     cylinderCase "$c"
     label=case$c-dx$dx
@@ -247,6 +250,7 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [ "${cylinderVisc:-laminar}" = laminar ] || label=$label-$cylinderVisc
     [ "${cylinderFoot:-}" = onBed ] && label=$label-onBed
     [ "${cylinderWalls:-paper}" = paper ] || label=$label-$cylinderWalls
+    [ -z "${cylinderCorrection:-}" ] || label=$label-cspm$cylinderCorrection
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
       "setCfl $cfl" "${ops[@]}" || continue
@@ -374,6 +378,7 @@ levelRuns() {  # LEVEL: the level's runs
       cylinderFoot=onBed cylinderWalls=dfp cylinderCases 0.05 0.4 A
       cylinderHalf 0.05 0.4 dfp A
       cylinderCases 0.035 0.4 A
+      cylinderCorrection=0.85 cylinderCases 0.05 0.4 A
       cylinderHalf 0.05 0.4 paper A
       cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
       breakwaterCases 0.027778 0.4 dfp
