@@ -18,6 +18,7 @@
 #include "sph/densityDiffusion/NoDensityDiffusion.hpp"
 #include "sph/kernelCorrection/CSPM.hpp"
 #include "sph/kernelCorrection/NoKernelCorrection.hpp"
+#include "sph/kernelCorrection/SymmetricCSPM.hpp"
 #include "sph/kernels/CubicSpline.hpp"
 #include "sph/kernels/WendlandC2.hpp"
 #include "sph/turbulence/NoTurbulence.hpp"
@@ -81,6 +82,10 @@ void addModels(std::vector<std::pair<std::string, Factory>>& v) {
   v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Antuono, T, CSPM>());
   v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Antuono, T, NoKernelCorrection, SPS>());
   v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Antuono, T, CSPM, SPS>());
+  // The momentum-conserving CSPM (SymmetricCSPM.hpp), with Fourtakas diffusion.
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Fourtakas, T, SymmetricCSPM>());
+  v.push_back(entry<Dim, WendlandC2, ArtificialViscosity, Fourtakas, T, SymmetricCSPM>());
+  v.push_back(entry<Dim, WendlandC2, LaminarViscosity, Fourtakas, T, SymmetricCSPM, SPS>());
 }
 
 const std::vector<std::pair<std::string, Factory>>& table() {

@@ -50,13 +50,15 @@ struct Stage {
   AlignedVector<T> x, y, z, vx, vy, vz, rho, P, m, V, fl, p;
   AlignedVector<T> tau[6];  // SPS only: neighbours' tau/rho^2, packed
   AlignedVector<T> gr[3];   // Antuono only: neighbours' renormalised density gradients
+  AlignedVector<T> li[6];   // symmetricCSPM only: neighbours' L^{-1}, packed
   std::size_t capacity = 0;
-  void reserve(std::size_t n, int nTau, int nGrad) {
+  void reserve(std::size_t n, int nTau, int nGrad, int nLinv) {
     if (n <= capacity) return;
     capacity = n + n / 2;
     for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &P, &m, &V, &fl, &p}) v->resize(capacity);
     for (int k = 0; k < nTau; ++k) tau[k].resize(capacity);
     for (int k = 0; k < nGrad; ++k) gr[k].resize(capacity);
+    for (int k = 0; k < nLinv; ++k) li[k].resize(capacity);
   }
 };
 }  // namespace detail
@@ -68,6 +70,7 @@ class Interactions final : public ForceModel {
   static constexpr int kLanes = int(64 / sizeof(T));  // one AVX-512 register
   static constexpr int kSym = Dim == 2 ? 3 : 6;       // packed symmetric tensor
   static constexpr bool kGrad = Diff<T>::gradient;    // Antuono: renormalised density gradient
+  static constexpr bool kSymCorr = Corr::symmetric;   // (L_i^{-1} + L_j^{-1})/2 per pair
   static constexpr bool kPrePass = Corr::active || Turb::active || kGrad;
   static constexpr bool kFluidFlag = Diff<T>::active || Turb::active;
 
@@ -101,12 +104,14 @@ class Interactions final : public ForceModel {
     if (prm_.ghostNodeDBC) ghostNodePass(ps, cells, rates, halo);
     if constexpr (kPrePass) {
       prePass(ps, cells, st);
-      if constexpr (Turb::active || kGrad)
+      if constexpr (Turb::active || kGrad || kSymCorr)
         if (halo) {
           std::vector<std::vector<real>*> f;
           for (auto& v : tau_) f.push_back(&v);
           for (auto& v : gradRho_) f.push_back(&v);
-          halo->updateFields(ps, f);  // ghosts' tau/rho^2 and density gradients from their owners
+          if constexpr (kSymCorr)
+            for (auto& v : Linv_) f.push_back(&v);
+          halo->updateFields(ps, f);  // ghosts' tau/rho^2, density gradients, L^{-1} from their owners
         }
     }
     fluidPass(ps, cells, rates, st);
@@ -124,7 +129,7 @@ class Interactions final : public ForceModel {
             const std::array<double, 3>& c) const {
     std::size_t total = 0;
     cells.forEachRange(cell, [&](std::uint32_t b, std::uint32_t e) { total += e - b; });
-    s.reserve(total + std::size_t(kLanes) + 1, Turb::active ? kSym : 0, kGrad ? 3 : 0);
+    s.reserve(total + std::size_t(kLanes) + 1, Turb::active ? kSym : 0, kGrad ? 3 : 0, kSymCorr ? kSym : 0);
     const double hb = 0.5 * cells.cellSize() + 0.5 * prm_.skin;
     const double sup2 = 4.0 * prm_.h * prm_.h;
     const double *px = ps.x.data(), *py = ps.y.data(), *pz = ps.z.data();
@@ -152,6 +157,13 @@ class Interactions final : public ForceModel {
             const real* __restrict q = tau_[std::size_t(t)].data() + b;
 #pragma omp simd
             for (int k = 0; k < len; ++k) st[k] = T(q[k]);
+          }
+        if constexpr (kSymCorr && !Pre)
+          for (int t = 0; t < kSym; ++t) {
+            T* __restrict sl = s.li[t].data() + n;
+            const real* __restrict q = Linv_[std::size_t(t)].data() + b;
+#pragma omp simd
+            for (int k = 0; k < len; ++k) sl[k] = T(q[k]);
           }
         if constexpr (kGrad && !Pre)
           for (int t = 0; t < Dim; ++t) {
@@ -393,8 +405,9 @@ class Interactions final : public ForceModel {
     const std::size_t np = ps.size();
     if constexpr (kGrad)
       for (auto& v : gradRho_) v.assign(np, real(0));
-    if constexpr (Corr::active)
-      for (auto& v : Linv_) v.assign(np, real(0));
+    if constexpr (Corr::active)  // I where not computed (boundary particles: symmetricCSPM's L_j^{-1})
+      for (int k = 0; k < kSym; ++k)
+        Linv_[std::size_t(k)].assign(np, real(k == 0 || k == kSym - 1 || (Dim == 3 && k == 3) ? 1 : 0));
     real* nuT = nullptr;
     if constexpr (Turb::active) {
       for (auto& v : tau_) v.assign(np, real(0));  // boundary particles carry no SPS stress
@@ -588,6 +601,9 @@ class Interactions final : public ForceModel {
         const T* __restrict sm = s.m.data(), * __restrict sfl = s.fl.data();
         const T* __restrict sg0 = s.gr[0].data(), * __restrict sg1 = s.gr[1].data(),
                             * __restrict sg2 = s.gr[2].data();  // Antuono (2D: x, z)
+        const T* __restrict sl0 = s.li[0].data(), * __restrict sl1 = s.li[1].data(),
+                            * __restrict sl2 = s.li[2].data(), * __restrict sl3 = s.li[3].data(),
+                            * __restrict sl4 = s.li[4].data(), * __restrict sl5 = s.li[5].data();  // symmetricCSPM
         const T* __restrict st0 = s.tau[0].data(), * __restrict st1 = s.tau[1].data(),
                             * __restrict st2 = s.tau[2].data(), * __restrict st3 = s.tau[3].data(),
                             * __restrict st4 = s.tau[4].data(), * __restrict st5 = s.tau[5].data();
@@ -632,15 +648,22 @@ class Interactions final : public ForceModel {
             // grad~_i W_ij = F rt: rt = L_i^{-1} r_ij under CSPM (Eq. 4), else r_ij.
             T rtx = drx, rty = dry, rtz = drz, uDotG = udotr, rDotG = r2;
             if constexpr (Corr::active) {
+              // symmetricCSPM: the pair's mean (L_i^{-1} + L_j^{-1})/2 in place of L_i^{-1}.
+              T n0 = m0, n1 = m1, n2 = m2, n3 = m3, n4 = m4, n5 = m5;
+              if constexpr (kSymCorr) {
+                n0 = T(0.5) * (m0 + sl0[k]), n1 = T(0.5) * (m1 + sl1[k]), n2 = T(0.5) * (m2 + sl2[k]);
+                if constexpr (Dim == 3)
+                  n3 = T(0.5) * (m3 + sl3[k]), n4 = T(0.5) * (m4 + sl4[k]), n5 = T(0.5) * (m5 + sl5[k]);
+              }
               if constexpr (Dim == 2) {
-                rtx = m0 * drx + m1 * drz;
-                rtz = m1 * drx + m2 * drz;
+                rtx = n0 * drx + n1 * drz;
+                rtz = n1 * drx + n2 * drz;
                 uDotG = dvx * rtx + dvz * rtz;
                 rDotG = drx * rtx + drz * rtz;
               } else {
-                rtx = m0 * drx + m1 * dry + m2 * drz;
-                rty = m1 * drx + m3 * dry + m4 * drz;
-                rtz = m2 * drx + m4 * dry + m5 * drz;
+                rtx = n0 * drx + n1 * dry + n2 * drz;
+                rty = n1 * drx + n3 * dry + n4 * drz;
+                rtz = n2 * drx + n4 * dry + n5 * drz;
                 uDotG = dvx * rtx + dvy * rty + dvz * rtz;
                 rDotG = drx * rtx + dry * rty + drz * rtz;
               }

@@ -100,11 +100,12 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
     s.rhoMaxFactor = b[1];
   }
   // CSPM, Eq. 3-4: `kernelCorrection CSPM;` or
-  // { type CSPM; minDeterminant 0.5; maxCondition 25; continuity no; }
-  s.kernelCorrection =
-      chooseModel(d, "kernelCorrection", {KernelCorrectionType::none, KernelCorrectionType::CSPM},
-                  s.kernelCorrection, sub);
-  if (sub && s.kernelCorrection == KernelCorrectionType::CSPM) {
+  // { type CSPM; minDeterminant 0.5; maxCondition 25; continuity no; } (or type symmetricCSPM)
+  s.kernelCorrection = chooseModel(
+      d, "kernelCorrection",
+      {KernelCorrectionType::none, KernelCorrectionType::CSPM, KernelCorrectionType::symmetricCSPM},
+      s.kernelCorrection, sub);
+  if (sub && s.kernelCorrection != KernelCorrectionType::none) {
     s.cspmMinDeterminant = positive(*sub, "minDeterminant", s.cspmMinDeterminant, true);
     s.cspmMaxCondition = positive(*sub, "maxCondition", s.cspmMaxCondition);
     s.cspmContinuity = sub->getBoolOr("continuity", s.cspmContinuity);

@@ -7,7 +7,7 @@
 //   densityDiffusion { type none; } | { type MolteniColagrossi; delta 0.1; } | Fourtakas
 //   boundary { type modifiedDBC; beta 0.7; } | { type DBC; } | { type ghostNodeDBC; minDeterminant 1e-3; }
 //   timeIntegration { type symplectic; cflNumber 0.2; } | { type verlet; verletSteps 40; }
-//   kernelCorrection none; | CSPM; | { type CSPM; minDeterminant 0.5; maxCondition 25; }
+//   kernelCorrection none; | CSPM; | symmetricCSPM; | { type CSPM; minDeterminant 0.5; maxCondition 25; }
 //   turbulence none; | SPS; | { type SPS; Cs 0.1; kappa 0.4; CI 0.0066; }
 //   neighbourSkin 0.04;  densityBounds (0.5 1.5);
 #include "core/Dictionary.hpp"

@@ -49,7 +49,17 @@ const char* toName(BoundaryType b) {
   }
   return "?";
 }
-const char* toName(KernelCorrectionType k) { return k == KernelCorrectionType::CSPM ? "CSPM" : "none"; }
+const char* toName(KernelCorrectionType k) {
+  switch (k) {
+    case KernelCorrectionType::none:
+      return "none";
+    case KernelCorrectionType::CSPM:
+      return "CSPM";
+    case KernelCorrectionType::symmetricCSPM:
+      return "symmetricCSPM";
+  }
+  return "?";
+}
 const char* toName(TurbulenceType t) { return t == TurbulenceType::SPS ? "SPS" : "none"; }
 const char* toName(IntegratorType i) { return i == IntegratorType::symplectic ? "symplectic" : "verlet"; }
 const char* toName(PairPrecision p) { return p == PairPrecision::single ? "single" : "double"; }

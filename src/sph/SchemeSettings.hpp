@@ -12,8 +12,8 @@ enum class KernelType { WendlandC2, cubicSpline };
 enum class ViscosityType { laminar, artificial };
 enum class DensityDiffusionType { none, MolteniColagrossi, Fourtakas, Antuono };
 enum class BoundaryType { modifiedDBC, DBC, ghostNodeDBC };
-enum class KernelCorrectionType { none, CSPM };  // Eq. 3-4
-enum class TurbulenceType { none, SPS };         // Eq. 8-9
+enum class KernelCorrectionType { none, CSPM, symmetricCSPM };  // Eq. 3-4; symmetricCSPM: (L_i^-1 + L_j^-1)/2
+enum class TurbulenceType { none, SPS };                        // Eq. 8-9
 enum class IntegratorType { symplectic, verlet };
 // Arithmetic of the per-pair loop. Positions are float64 either way; in `single` the pair
 // terms are formed in float from float64 position differences (as DualSPHysics does).

@@ -3,14 +3,20 @@
 # Eq. 3-4, SPS Eq. 8-9; double precision) decomposed into 2 and 3 slabs matches the serial run
 # particle by particle after 200+ steps (tolerance 1e-6 relative, as parallelDamBreak2D), nuT
 # included: the SPS stresses that neighbours read reach the ghosts from their owners.
+# correction=symmetricCSPM (parallelDamBreak2DSymmetricCspm.sh): that correction, with Fourtakas
+# diffusion (as it is built), whose pairs read the neighbours' L^{-1} from their owners too.
 . "$(dirname "$0")/common.sh.inc"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
-freshCase parallelDamBreak2DModels damBreak2D
+corr=${correction:-CSPM}
+name=parallelDamBreak2DModels
+[ "$corr" = CSPM ] || name=$name-$corr
+freshCase $name damBreak2D
 setKey system/setupDict dx 0.02
 setKey system/controlDict endTime 0.04
 setKey system/controlDict writeInterval 0.02
 sed -i "s/type        artificial;/type        laminar;/" constant/sphProperties
-printf 'precision double;\nkernelCorrection CSPM;\nturbulence SPS;\n' >> constant/sphProperties
+[ "$corr" = CSPM ] || sed -i "/^densityDiffusion/,/^}/s/^ *type .*/    type        Fourtakas;/" constant/sphProperties
+printf 'precision double;\nkernelCorrection %s;\nturbulence SPS;\n' "$corr" >> constant/sphProperties
 setupCase > log.setupCase
 base=$PWD
 for n in 2 3; do rm -rf ../p$n; cp -r "$base" ../p$n; done
@@ -31,4 +37,4 @@ with h5py.File(sys.argv[1]) as a, h5py.File(sys.argv[2]) as b:
     sys.exit(0 if d <= 1e-6 and na.max() > 0 else 1)
 P
 done
-echo "parallelDamBreak2DModels: OK"
+echo "$name: OK"

@@ -24,6 +24,7 @@ namespace sph {
 struct CSPM {
   static constexpr const char* name = "CSPM";
   static constexpr bool active = true;
+  static constexpr bool symmetric = false;  // grad~_i W_ij = L_i^{-1} grad_i W_ij
   double minDet, maxCond;
   explicit CSPM(const PairParams& p) : minDet(p.cspmMinDeterminant), maxCond(p.cspmMaxCondition) {}
 

@@ -8,6 +8,7 @@ namespace sph {
 struct NoKernelCorrection {
   static constexpr const char* name = "none";
   static constexpr bool active = false;
+  static constexpr bool symmetric = false;
   explicit NoKernelCorrection(const PairParams&) {}
 };
 

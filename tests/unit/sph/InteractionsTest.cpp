@@ -328,7 +328,8 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
     }
   }
   // CSPM (Eq. 4) and SPS (Eq. 8-9) per fluid particle, over all neighbours in the support.
-  const bool cspm = s.kernelCorrection == KernelCorrectionType::CSPM,
+  const bool symCorr = s.kernelCorrection == KernelCorrectionType::symmetricCSPM;
+  const bool cspm = s.kernelCorrection == KernelCorrectionType::CSPM || symCorr,
              sps = s.turbulence == TurbulenceType::SPS;
   std::vector<M3> Linv(n), tau(n);  // L^{-1}; tau/rho^2
   for (std::size_t i = 0; i < n; ++i) {
@@ -352,7 +353,7 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
     for (std::size_t j = 0; j < n; ++j) {
       const V3 rij = sub(r[i], r[j]);
       if (j == i || dot(rij, rij) >= 4 * h * h) continue;
-      const V3 gW = mul(Linv[i], K.grad(rij)), uji = sub(v[j], v[i]);
+      const V3 gW = mul(Linv[i], K.grad(rij)), uji = sub(v[j], v[i]);  // L_i^{-1} alone here
       for (int c = 0; c < 3; ++c)
         for (int d = 0; d < 3; ++d) G[c][d] += Vol[j] * uji[c] * gW[d];  // du_c/dx_d
       if (!fluid[j]) lv = std::min(lv, norm(rij));
@@ -400,7 +401,11 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
     for (std::size_t j = 0; j < n; ++j) {
       if (j == i) continue;
       const V3 rij = sub(r[i], r[j]), uij = sub(v[i], v[j]), gW0 = K.grad(rij);
-      const V3 gW = mul(Linv[i], gW0);  // CSPM: grad~_i W_ij (Eq. 4); else grad_i W_ij
+      M3 Lij = Linv[i];  // CSPM: grad~_i W_ij (Eq. 4); symmetricCSPM: the pair's mean; else I
+      if (symCorr)
+        for (int c = 0; c < 3; ++c)
+          for (int d = 0; d < 3; ++d) Lij[c][d] = 0.5 * (Linv[i][c][d] + Linv[j][c][d]);
+      const V3 gW = mul(Lij, gW0);
       const double r2 = dot(rij, rij);
       if (r2 >= 4 * h * h) continue;
       const double t = Vol[j] * dot(uij, s.cspmContinuity ? gW : gW0);  // Eq. 11 (plain unless asked)
@@ -485,6 +490,10 @@ std::vector<Combo> modelCombos() {
                 continue;
               if (diff == DensityDiffusionType::Antuono && visc != ViscosityType::laminar) continue;
               v.push_back({dim, KernelType::WendlandC2, visc, diff, bnd, prec, corr, turb});
+              // symmetricCSPM: with Fourtakas diffusion; with SPS, laminar viscosity only.
+              if (corr == KernelCorrectionType::CSPM && diff == DensityDiffusionType::Fourtakas)
+                v.push_back({dim, KernelType::WendlandC2, visc, diff, bnd, prec,
+                             KernelCorrectionType::symmetricCSPM, turb});
             }
   return v;
 }
@@ -596,6 +605,10 @@ TEST(InteractionsReference, TermsAreSignificant) {
   cspmContinuity.cspmContinuity = true;
   EXPECT_GT(maxRelDiff(s, cspmContinuity, true), 1e-3) << "CSPM correction (Eq. 4), continuity";
   EXPECT_LT(maxRelDiff(s, cspm, true), 1e-14) << "CSPM, continuity no: the plain gradient";
+  SchemeSettings symCspm = s;
+  symCspm.kernelCorrection = KernelCorrectionType::symmetricCSPM;
+  // The mean of two near-identity matrices differs less: above the single-precision tolerance (1e-4).
+  EXPECT_GT(maxRelDiff(cspm, symCspm, false), 2e-4) << "symmetricCSPM: the pair's mean correction";
   EXPECT_GT(maxRelDiff(s, sps, false), 1e-3) << "SPS stress (Eq. 8-9, 12)";
   mdbc.boundary = BoundaryType::modifiedDBC;
   art.viscosity = ViscosityType::artificial;
@@ -686,6 +699,36 @@ TEST(InteractionsConservation, PairConservesMomentum) {
           EXPECT_LE(norm(mom), tol * norm(mag))
               << dim << "D " << toName(visc) << ' ' << toName(prec) << " separation " << sep << " h";
         }
+}
+
+// symmetricCSPM keeps sum_i m_i a_i = 0 on a perturbed cloud (no gravity, no walls), where plain
+// CSPM (Eq. 4, L_i^{-1} alone) does not: the check can fail.
+TEST(InteractionsConservation, SymmetricCspmConservesMomentum) {
+  const ScopedThreads oneThread(1);
+  for (int dim : {2, 3}) {
+    auto imbalance = [&](KernelCorrectionType corr) {
+      SchemeSettings s =
+          settingsFor({dim, KernelType::WendlandC2, ViscosityType::laminar, DensityDiffusionType::Fourtakas,
+                       BoundaryType::modifiedDBC, PairPrecision::double_, corr});
+      s.gravity = {0, 0, 0};
+      ParticleStore all = perturbedBlock(dim, s.dx, 11u), ps;
+      for (std::size_t i = 0; i < all.size(); ++i)
+        if (all.type[i] == 0) ps.append(all, i, i + 1);
+      auto scheme = Scheme::create(s);
+      scheme->evaluateForces(ps);
+      const Rates& rt = scheme->rates();
+      V3 mom{0, 0, 0};
+      double mag = 0;
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        const V3 ma = {ps.mass[i] * rt.ax[i], ps.mass[i] * rt.ay[i], ps.mass[i] * rt.az[i]};
+        for (int k = 0; k < 3; ++k) mom[k] += ma[k];
+        mag += norm(ma);
+      }
+      return norm(mom) / mag;
+    };
+    EXPECT_LE(imbalance(KernelCorrectionType::symmetricCSPM), 1e-12) << dim << "D symmetricCSPM";
+    EXPECT_GT(imbalance(KernelCorrectionType::CSPM), 1e-4) << dim << "D CSPM (not conservative)";
+  }
 }
 
 // A cloud of fluid particles, no gravity, no walls: sum_i m_i a_i = 0 to round-off.

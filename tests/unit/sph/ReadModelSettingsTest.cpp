@@ -56,6 +56,10 @@ TEST(ReadModelSettings, DictionaryForms) {
   EXPECT_DOUBLE_EQ(s.smagorinskyCs, 0.12);
   EXPECT_DOUBLE_EQ(s.vonKarman, 0.41);
   EXPECT_DOUBLE_EQ(s.spsCI, 0.007);
+  const SchemeSettings sym = read("kernelCorrection { type symmetricCSPM; minDeterminant 0.85; }\n");
+  EXPECT_EQ(sym.kernelCorrection, KernelCorrectionType::symmetricCSPM);
+  EXPECT_DOUBLE_EQ(sym.cspmMinDeterminant, 0.85);
+  EXPECT_EQ(sym.combinationName(), "2D WendlandC2 laminar none single symmetricCSPM");
   const SchemeSettings off = read("kernelCorrection { type none; }\nturbulence none;\n");
   EXPECT_EQ(off.kernelCorrection, KernelCorrectionType::none);
   EXPECT_EQ(off.turbulence, TurbulenceType::none);
