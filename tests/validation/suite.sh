@@ -235,14 +235,18 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # cylinder standing on the bed instead of through it (the tutorial's until session 14: every
   # run before then is an -onBed one). cylinderWalls=dfp: densityFromPressure walls, which let the
   # fluid beside a vertical wall (here the cylinder's face) rise and fall (docs/departures.md).
-  # cylinderCorrection=D: the CSPM kernel correction (Eq. 3-4) with minDeterminant D (docs/models.md)
+  # cylinderCorrection=D: the CSPM kernel correction (Eq. 3-4) with minDeterminant D; =CSPM or
+  # =symmetricCSPM: that correction with its default thresholds (docs/models.md)
   local dx=$1 cfl=$2 c H tol label ops=()
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
   [ "${cylinderFoot:-}" = onBed ] && ops+=(setCylinderOnBed)
   [ "${cylinderWalls:-paper}" = paper ] || ops+=("setWalls $cylinderWalls")
-  [ -z "${cylinderCorrection:-}" ] ||
-    ops+=("echo 'kernelCorrection { type CSPM; minDeterminant $cylinderCorrection; }' >> constant/sphProperties")
+  case "${cylinderCorrection:-}" in
+    "") ;;
+    CSPM | symmetricCSPM) ops+=("echo 'kernelCorrection $cylinderCorrection;' >> constant/sphProperties") ;;
+    *) ops+=("echo 'kernelCorrection { type CSPM; minDeterminant $cylinderCorrection; }' >> constant/sphProperties") ;;
+  esac
   for c in "$@"; do
     cylinderCase "$c"
     label=case$c-dx$dx
@@ -250,7 +254,11 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [ "${cylinderVisc:-laminar}" = laminar ] || label=$label-$cylinderVisc
     [ "${cylinderFoot:-}" = onBed ] && label=$label-onBed
     [ "${cylinderWalls:-paper}" = paper ] || label=$label-$cylinderWalls
-    [ -z "${cylinderCorrection:-}" ] || label=$label-cspm$cylinderCorrection
+    case "${cylinderCorrection:-}" in
+      "") ;;
+      CSPM | symmetricCSPM) label=$label-$cylinderCorrection ;;
+      *) label=$label-cspm$cylinderCorrection ;;
+    esac
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
       "setCfl $cfl" "${ops[@]}" || continue
@@ -379,6 +387,7 @@ levelRuns() {  # LEVEL: the level's runs
       cylinderHalf 0.05 0.4 dfp A
       cylinderCases 0.035 0.4 A
       cylinderCorrection=0.85 cylinderCases 0.05 0.4 A
+      cylinderCorrection=symmetricCSPM cylinderCases 0.05 0.4 A
       cylinderHalf 0.05 0.4 paper A
       cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
       breakwaterCases 0.027778 0.4 dfp
