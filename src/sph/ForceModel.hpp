@@ -51,6 +51,7 @@ struct PairParams {
   // CSPM (Eq. 4): fallback to the plain gradient below this det L or above this condition.
   double cspmMinDeterminant = 0.5, cspmMaxCondition = 25;
   bool cspmContinuity = false;
+  bool cspmWallMean = true;  // symmetricCSPM: fluid-boundary pairs (L_i^{-1} + I)/2, else L_i^{-1}
   // SPS (Eq. 8-9): Smagorinsky constant, von Karman constant, Yoshizawa's C_I.
   double smagorinskyCs = 0.1, vonKarman = 0.4, spsCI = 0.0066;
 };

@@ -73,6 +73,8 @@ class Interactions final : public ForceModel {
   static constexpr bool kSymCorr = Corr::symmetric;   // (L_i^{-1} + L_j^{-1})/2 per pair
   static constexpr bool kPrePass = Corr::active || Turb::active || kGrad;
   static constexpr bool kFluidFlag = Diff<T>::active || Turb::active;
+  static_assert(!kSymCorr || kFluidFlag,
+                "symmetricCSPM reads the fluid flag: build it with diffusion or SPS");
 
   explicit Interactions(const PairParams& prm)
       : prm_(prm), ker_(prm.h), visc_(prm), diff_(prm), dbc_(prm), mdbc_(prm), corr_(prm), turb_(prm) {}
@@ -582,6 +584,7 @@ class Interactions final : public ForceModel {
     const auto visc = visc_;
     const auto diff = diff_;
     const double diffCoef = double(diff.coefficient());
+    const T wallMean = prm_.cspmWallMean ? T(1) : T(0);  // symmetricCSPM, fluid-boundary pairs
     double maxMu = 0, maxA2 = 0;
 #pragma omp parallel reduction(max : maxMu, maxA2)
     {
@@ -648,12 +651,14 @@ class Interactions final : public ForceModel {
             // grad~_i W_ij = F rt: rt = L_i^{-1} r_ij under CSPM (Eq. 4), else r_ij.
             T rtx = drx, rty = dry, rtz = drz, uDotG = udotr, rDotG = r2;
             if constexpr (Corr::active) {
-              // symmetricCSPM: the pair's mean (L_i^{-1} + L_j^{-1})/2 in place of L_i^{-1}.
+              // symmetricCSPM: L_i^{-1} + q (L_j^{-1} - L_i^{-1}), q = 1/2 (the pair's mean) for a
+              // fluid neighbour, and for a boundary one (L_j^{-1} = I) unless wallMean no (q = 0).
               T n0 = m0, n1 = m1, n2 = m2, n3 = m3, n4 = m4, n5 = m5;
               if constexpr (kSymCorr) {
-                n0 = T(0.5) * (m0 + sl0[k]), n1 = T(0.5) * (m1 + sl1[k]), n2 = T(0.5) * (m2 + sl2[k]);
+                const T q = T(0.5) * (sfl[k] + (T(1) - sfl[k]) * wallMean);
+                n0 = m0 + q * (sl0[k] - m0), n1 = m1 + q * (sl1[k] - m1), n2 = m2 + q * (sl2[k] - m2);
                 if constexpr (Dim == 3)
-                  n3 = T(0.5) * (m3 + sl3[k]), n4 = T(0.5) * (m4 + sl4[k]), n5 = T(0.5) * (m5 + sl5[k]);
+                  n3 = m3 + q * (sl3[k] - m3), n4 = m4 + q * (sl4[k] - m4), n5 = m5 + q * (sl5[k] - m5);
               }
               if constexpr (Dim == 2) {
                 rtx = n0 * drx + n1 * drz;

@@ -109,6 +109,8 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
     s.cspmMinDeterminant = positive(*sub, "minDeterminant", s.cspmMinDeterminant, true);
     s.cspmMaxCondition = positive(*sub, "maxCondition", s.cspmMaxCondition);
     s.cspmContinuity = sub->getBoolOr("continuity", s.cspmContinuity);
+    if (s.kernelCorrection == KernelCorrectionType::symmetricCSPM)
+      s.cspmWallMean = sub->getBoolOr("wallMean", s.cspmWallMean);
   }
   // SPS, Eq. 8-9: `turbulence SPS;` or { type SPS; Cs 0.1; kappa 0.4; CI 0.0066; }
   s.turbulence = chooseModel(d, "turbulence", {TurbulenceType::none, TurbulenceType::SPS}, s.turbulence, sub);

@@ -55,6 +55,7 @@ std::unique_ptr<Scheme> Scheme::create(const SchemeSettings& s) {
   p.cspmMinDeterminant = s.cspmMinDeterminant;
   p.cspmMaxCondition = s.cspmMaxCondition;
   p.cspmContinuity = s.cspmContinuity;
+  p.cspmWallMean = s.cspmWallMean;
   p.smagorinskyCs = s.smagorinskyCs;
   p.vonKarman = s.vonKarman;
   p.spsCI = s.spsCI;

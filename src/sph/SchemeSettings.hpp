@@ -42,6 +42,8 @@ struct SchemeSettings {
   // The continuity equation with the corrected gradient too (off: the plain gradient, which
   // sees every approaching pair; corrected, particle noise compacts the fluid unseen).
   bool cspmContinuity = false;
+  // symmetricCSPM: fluid-boundary pairs use (L_i^{-1} + I)/2 (yes) or the fluid's own L_i^{-1} (no).
+  bool cspmWallMean = true;
   // SPS (Eq. 8-9): Smagorinsky Cs, von Karman kappa (Bradbrook limit), Yoshizawa C_I.
   TurbulenceType turbulence = TurbulenceType::none;
   double smagorinskyCs = 0.1, vonKarman = 0.4, spsCI = 0.0066;

@@ -78,6 +78,7 @@ struct Combo {
   PairPrecision prec;
   KernelCorrectionType corr = KernelCorrectionType::none;
   TurbulenceType turb = TurbulenceType::none;
+  bool wallMean = true;  // symmetricCSPM's fluid-boundary pairs
 };
 
 SchemeSettings settingsFor(const Combo& c) {
@@ -99,6 +100,7 @@ SchemeSettings settingsFor(const Combo& c) {
   s.precision = c.prec;
   s.kernelCorrection = c.corr;
   s.turbulence = c.turb;
+  s.cspmWallMean = c.wallMean;
   s.smagorinskyCs = 2;  // large, so that the SPS stress is well above the tolerance
   s.spsCI = 0.5;
   return s;
@@ -402,7 +404,7 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
       if (j == i) continue;
       const V3 rij = sub(r[i], r[j]), uij = sub(v[i], v[j]), gW0 = K.grad(rij);
       M3 Lij = Linv[i];  // CSPM: grad~_i W_ij (Eq. 4); symmetricCSPM: the pair's mean; else I
-      if (symCorr)
+      if (symCorr && (fluid[j] || s.cspmWallMean))
         for (int c = 0; c < 3; ++c)
           for (int d = 0; d < 3; ++d) Lij[c][d] = 0.5 * (Linv[i][c][d] + Linv[j][c][d]);
       const V3 gW = mul(Lij, gW0);
@@ -462,6 +464,7 @@ std::string comboName(const Combo& c) {
   s.turbulence = c.turb;
   std::string n = s.combinationName() + ' ' + toName(c.bnd);
   std::replace(n.begin(), n.end(), ' ', '_');
+  if (!c.wallMean) n += "_wallOwn";
   return n;
 }
 
@@ -492,8 +495,9 @@ std::vector<Combo> modelCombos() {
               v.push_back({dim, KernelType::WendlandC2, visc, diff, bnd, prec, corr, turb});
               // symmetricCSPM: with Fourtakas diffusion; with SPS, laminar viscosity only.
               if (corr == KernelCorrectionType::CSPM && diff == DensityDiffusionType::Fourtakas)
-                v.push_back({dim, KernelType::WendlandC2, visc, diff, bnd, prec,
-                             KernelCorrectionType::symmetricCSPM, turb});
+                for (bool wallMean : {true, false})
+                  v.push_back({dim, KernelType::WendlandC2, visc, diff, bnd, prec,
+                               KernelCorrectionType::symmetricCSPM, turb, wallMean});
             }
   return v;
 }
@@ -832,7 +836,7 @@ TEST(InteractionsCreate, BuiltCombinationsAndErrors) {
             ++expected;
           }
   for (const Combo& c : modelCombos())
-    if (c.bnd == BoundaryType::modifiedDBC) {
+    if (c.bnd == BoundaryType::modifiedDBC && c.wallMean) {  // wallMean is a run-time setting
       const SchemeSettings s = settingsFor(c);
       EXPECT_TRUE(names.count(s.combinationName())) << s.combinationName();
       EXPECT_NO_THROW(Scheme::create(s));

@@ -59,6 +59,8 @@ TEST(ReadModelSettings, DictionaryForms) {
   const SchemeSettings sym = read("kernelCorrection { type symmetricCSPM; minDeterminant 0.85; }\n");
   EXPECT_EQ(sym.kernelCorrection, KernelCorrectionType::symmetricCSPM);
   EXPECT_DOUBLE_EQ(sym.cspmMinDeterminant, 0.85);
+  EXPECT_TRUE(sym.cspmWallMean);
+  EXPECT_FALSE(read("kernelCorrection { type symmetricCSPM; wallMean no; }\n").cspmWallMean);
   EXPECT_EQ(sym.combinationName(), "2D WendlandC2 laminar none single symmetricCSPM");
   const SchemeSettings off = read("kernelCorrection { type none; }\nturbulence none;\n");
   EXPECT_EQ(off.kernelCorrection, KernelCorrectionType::none);
