@@ -705,30 +705,36 @@ TEST(InteractionsConservation, PairConservesMomentum) {
         }
 }
 
-// symmetricCSPM keeps sum_i m_i a_i = 0 on a perturbed cloud (no gravity, no walls), where plain
-// CSPM (Eq. 4, L_i^{-1} alone) does not: the check can fail.
+// |sum_i m_i a_i| / sum_i |m_i a_i| over the fluid of perturbedBlock(seed), no gravity, no walls.
+static double momentumImbalance(SchemeSettings s, unsigned seed) {
+  s.gravity = {0, 0, 0};
+  ParticleStore all = perturbedBlock(s.dimension, s.dx, seed), ps;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all.type[i] == 0) ps.append(all, i, i + 1);
+  auto scheme = Scheme::create(s);
+  scheme->evaluateForces(ps);
+  const Rates& rt = scheme->rates();
+  V3 mom{0, 0, 0};
+  double mag = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const V3 ma = {ps.mass[i] * rt.ax[i], ps.mass[i] * rt.ay[i], ps.mass[i] * rt.az[i]};
+    for (int k = 0; k < 3; ++k) mom[k] += ma[k];
+    mag += norm(ma);
+  }
+  EXPECT_GT(mag, 0.0);
+  return norm(mom) / mag;
+}
+
+// symmetricCSPM keeps sum_i m_i a_i = 0 on a perturbed cloud, where plain CSPM (Eq. 4, L_i^{-1}
+// alone) does not: the check can fail.
 TEST(InteractionsConservation, SymmetricCspmConservesMomentum) {
   const ScopedThreads oneThread(1);
   for (int dim : {2, 3}) {
     auto imbalance = [&](KernelCorrectionType corr) {
-      SchemeSettings s =
+      return momentumImbalance(
           settingsFor({dim, KernelType::WendlandC2, ViscosityType::laminar, DensityDiffusionType::Fourtakas,
-                       BoundaryType::modifiedDBC, PairPrecision::double_, corr});
-      s.gravity = {0, 0, 0};
-      ParticleStore all = perturbedBlock(dim, s.dx, 11u), ps;
-      for (std::size_t i = 0; i < all.size(); ++i)
-        if (all.type[i] == 0) ps.append(all, i, i + 1);
-      auto scheme = Scheme::create(s);
-      scheme->evaluateForces(ps);
-      const Rates& rt = scheme->rates();
-      V3 mom{0, 0, 0};
-      double mag = 0;
-      for (std::size_t i = 0; i < ps.size(); ++i) {
-        const V3 ma = {ps.mass[i] * rt.ax[i], ps.mass[i] * rt.ay[i], ps.mass[i] * rt.az[i]};
-        for (int k = 0; k < 3; ++k) mom[k] += ma[k];
-        mag += norm(ma);
-      }
-      return norm(mom) / mag;
+                       BoundaryType::modifiedDBC, PairPrecision::double_, corr}),
+          11u);
     };
     EXPECT_LE(imbalance(KernelCorrectionType::symmetricCSPM), 1e-12) << dim << "D symmetricCSPM";
     EXPECT_GT(imbalance(KernelCorrectionType::CSPM), 1e-4) << dim << "D CSPM (not conservative)";
@@ -739,26 +745,13 @@ TEST(InteractionsConservation, SymmetricCspmConservesMomentum) {
 TEST(InteractionsConservation, CloudConservesMomentum) {
   const ScopedThreads oneThread(1);
   for (int dim : {2, 3})
-    for (auto visc : {ViscosityType::laminar, ViscosityType::artificial}) {
-      SchemeSettings s = settingsFor({dim, KernelType::cubicSpline, visc, DensityDiffusionType::Fourtakas,
-                                      BoundaryType::modifiedDBC, PairPrecision::double_});
-      s.gravity = {0, 0, 0};
-      ParticleStore all = perturbedBlock(dim, s.dx, 7u), ps;
-      for (std::size_t i = 0; i < all.size(); ++i)
-        if (all.type[i] == 0) ps.append(all, i, i + 1);
-      auto scheme = Scheme::create(s);
-      scheme->evaluateForces(ps);
-      const Rates& rt = scheme->rates();
-      V3 mom{0, 0, 0};
-      double mag = 0;
-      for (std::size_t i = 0; i < ps.size(); ++i) {
-        const V3 ma = {ps.mass[i] * rt.ax[i], ps.mass[i] * rt.ay[i], ps.mass[i] * rt.az[i]};
-        for (int k = 0; k < 3; ++k) mom[k] += ma[k];
-        mag += norm(ma);
-      }
-      ASSERT_GT(mag, 0.0);
-      EXPECT_LE(norm(mom), 1e-12 * mag) << dim << "D " << toName(visc);
-    }
+    for (auto visc : {ViscosityType::laminar, ViscosityType::artificial})
+      EXPECT_LE(
+          momentumImbalance(settingsFor({dim, KernelType::cubicSpline, visc, DensityDiffusionType::Fourtakas,
+                                         BoundaryType::modifiedDBC, PairPrecision::double_}),
+                            7u),
+          1e-12)
+          << dim << "D " << toName(visc);
 }
 
 // Gather form: the result is bitwise the same with 1 and 2 OpenMP threads.
