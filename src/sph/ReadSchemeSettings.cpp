@@ -111,6 +111,8 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
     s.cspmContinuity = sub->getBoolOr("continuity", s.cspmContinuity);
     if (s.kernelCorrection == KernelCorrectionType::symmetricCSPM)
       s.cspmWallMean = sub->getBoolOr("wallMean", s.cspmWallMean);
+    else if (sub->found("wallMean"))
+      sub->error("wallMean", "only with type symmetricCSPM (CSPM uses L_i^{-1} in every pair)");
   }
   // SPS, Eq. 8-9: `turbulence SPS;` or { type SPS; Cs 0.1; kappa 0.4; CI 0.0066; }
   s.turbulence = chooseModel(d, "turbulence", {TurbulenceType::none, TurbulenceType::SPS}, s.turbulence, sub);

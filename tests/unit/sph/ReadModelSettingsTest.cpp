@@ -75,6 +75,9 @@ TEST(ReadModelSettings, Errors) {
   EXPECT_NE(b.find("none SPS"), std::string::npos) << b;
   const std::string c = errorOf("turbulence { type SPS; Cs -1; }\n");
   EXPECT_NE(c.find("Cs"), std::string::npos) << c;
+  const std::string w = errorOf("kernelCorrection { type CSPM; wallMean no; }\n");
+  EXPECT_NE(w.find("wallMean"), std::string::npos) << w;
+  EXPECT_NE(w.find("symmetricCSPM"), std::string::npos) << w;
   const std::string d = errorOf("kernelCorrection { type CSPM; maxCondition 0; }\n");
   EXPECT_NE(d.find("maxCondition"), std::string::npos) << d;
 }
