@@ -237,15 +237,18 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # fluid beside a vertical wall (here the cylinder's face) rise and fall (docs/departures.md).
   # cylinderCorrection=D: the CSPM kernel correction (Eq. 3-4) with minDeterminant D; =CSPM or
   # =symmetricCSPM: that correction with its default thresholds (docs/models.md)
-  local dx=$1 cfl=$2 c H tol label ops=()
+  local dx=$1 cfl=$2 c H tol label ops=() corrLabel=""
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
   [ "${cylinderFoot:-}" = onBed ] && ops+=(setCylinderOnBed)
   [ "${cylinderWalls:-paper}" = paper ] || ops+=("setWalls $cylinderWalls")
   case "${cylinderCorrection:-}" in
     "") ;;
-    CSPM | symmetricCSPM) ops+=("echo 'kernelCorrection $cylinderCorrection;' >> constant/sphProperties") ;;
-    *) ops+=("echo 'kernelCorrection { type CSPM; minDeterminant $cylinderCorrection; }' >> constant/sphProperties") ;;
+    CSPM | symmetricCSPM)
+      ops+=("echo 'kernelCorrection $cylinderCorrection;' >> constant/sphProperties") corrLabel=-$cylinderCorrection ;;
+    *)
+      ops+=("echo 'kernelCorrection { type CSPM; minDeterminant $cylinderCorrection; }' >> constant/sphProperties")
+      corrLabel=-cspm$cylinderCorrection ;;
   esac
   for c in "$@"; do
     cylinderCase "$c"
@@ -254,11 +257,7 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [ "${cylinderVisc:-laminar}" = laminar ] || label=$label-$cylinderVisc
     [ "${cylinderFoot:-}" = onBed ] && label=$label-onBed
     [ "${cylinderWalls:-paper}" = paper ] || label=$label-$cylinderWalls
-    case "${cylinderCorrection:-}" in
-      "") ;;
-      CSPM | symmetricCSPM) label=$label-$cylinderCorrection ;;
-      *) label=$label-cspm$cylinderCorrection ;;
-    esac
+    label=$label$corrLabel
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
       "setCfl $cfl" "${ops[@]}" || continue
