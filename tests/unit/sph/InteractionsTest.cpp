@@ -613,6 +613,9 @@ TEST(InteractionsReference, TermsAreSignificant) {
   symCspm.kernelCorrection = KernelCorrectionType::symmetricCSPM;
   // The mean of two near-identity matrices differs less: above the single-precision tolerance (1e-4).
   EXPECT_GT(maxRelDiff(cspm, symCspm, false), 2e-4) << "symmetricCSPM: the pair's mean correction";
+  SchemeSettings symOwn = symCspm;
+  symOwn.cspmWallMean = false;
+  EXPECT_GT(maxRelDiff(symCspm, symOwn, false), 2e-4) << "symmetricCSPM, wallMean no: L_i^{-1} in wall pairs";
   EXPECT_GT(maxRelDiff(s, sps, false), 1e-3) << "SPS stress (Eq. 8-9, 12)";
   mdbc.boundary = BoundaryType::modifiedDBC;
   art.viscosity = ViscosityType::artificial;
