@@ -52,6 +52,8 @@ struct PairParams {
   double cspmMinDeterminant = 0.5, cspmMaxCondition = 25;
   bool cspmContinuity = false;
   bool cspmWallMean = true;  // symmetricCSPM: fluid-boundary pairs (L_i^{-1} + I)/2, else L_i^{-1}
+  bool cspmRegion = false;   // correct only fluid particles inside [cspmRegionMin, cspmRegionMax]
+  std::array<double, 3> cspmRegionMin{0, 0, 0}, cspmRegionMax{0, 0, 0};
   // SPS (Eq. 8-9): Smagorinsky constant, von Karman constant, Yoshizawa's C_I.
   double smagorinskyCs = 0.1, vonKarman = 0.4, spsCI = 0.0066;
 };

@@ -530,8 +530,12 @@ class Interactions final : public ForceModel {
               L[0] = double(lxx), L[1] = double(lxy), L[2] = double(lxz);
               L[3] = double(lyy), L[4] = double(lyz), L[5] = double(lzz);
             }
-            fallbacks += corr_.template invert<Dim>(L, inv) ? 0 : 1;
-            for (int k = 0; k < kSym; ++k) Linv_[std::size_t(k)][i] = real(inv[k]);
+            if (inRegion(px[i], py[i], pz[i])) {
+              fallbacks += corr_.template invert<Dim>(L, inv) ? 0 : 1;
+              for (int k = 0; k < kSym; ++k) Linv_[std::size_t(k)][i] = real(inv[k]);
+            } else {  // outside the region: the plain gradient (Linv_ stays I), not a fallback
+              for (int k = 0; k < kSym; ++k) inv[k] = k == 0 || k == kSym - 1 || (Dim == 3 && k == 3) ? 1 : 0;
+            }
           } else {
             for (int k = 0; k < kSym; ++k) inv[k] = k == 0 || k == kSym - 1 || (Dim == 3 && k == 3) ? 1 : 0;
           }
@@ -565,6 +569,13 @@ class Interactions final : public ForceModel {
     }
     st.correctionFallbacks += fallbacks;
     st.maxNuT = std::max(st.maxNuT, maxNuT);
+  }
+
+  // CSPM's region (SchemeSettings::cspmRegion): true everywhere when none is given.
+  bool inRegion(double x, double y, double z) const {
+    if (!prm_.cspmRegion) return true;
+    const auto &lo = prm_.cspmRegionMin, &hi = prm_.cspmRegionMax;
+    return x >= lo[0] && x <= hi[0] && z >= lo[2] && z <= hi[2] && (Dim == 2 || (y >= lo[1] && y <= hi[1]));
   }
 
   void fluidPass(ParticleStore& ps, const CellList& cells, Rates& rates, ForceStats& st) {

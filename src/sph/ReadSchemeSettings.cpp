@@ -100,7 +100,7 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
     s.rhoMaxFactor = b[1];
   }
   // CSPM, Eq. 3-4: `kernelCorrection CSPM;` or
-  // { type CSPM; minDeterminant 0.5; maxCondition 25; continuity no; } (or type symmetricCSPM)
+  // { type CSPM; minDeterminant 0.5; maxCondition 25; continuity no; region {...} } (or symmetricCSPM)
   s.kernelCorrection = chooseModel(
       d, "kernelCorrection",
       {KernelCorrectionType::none, KernelCorrectionType::CSPM, KernelCorrectionType::symmetricCSPM},
@@ -113,6 +113,19 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
       s.cspmWallMean = sub->getBoolOr("wallMean", s.cspmWallMean);
     else if (sub->found("wallMean"))
       sub->error("wallMean", "only with type symmetricCSPM (CSPM uses L_i^{-1} in every pair)");
+    // region { min (x y z); max (x y z); }: only the fluid inside is corrected (2D: x and z)
+    if (sub->found("region")) {
+      if (!sub->isDict("region"))
+        sub->error("region", "expected a dictionary: region { min (x y z); max (x y z); }");
+      const Dictionary& r = sub->subDict("region");
+      const Vec3 lo = r.getVector("min"), hi = r.getVector("max");
+      for (int c = 0; c < 3; ++c)
+        if (!(lo[c] < hi[c]) && (dimension == 3 || c != 1))
+          r.error("max", "expected max > min in every component of the region (x, y, z; 2D: x, z)");
+      s.cspmRegion = true;
+      s.cspmRegionMin = {lo.x(), lo.y(), lo.z()};
+      s.cspmRegionMax = {hi.x(), hi.y(), hi.z()};
+    }
   }
   // SPS, Eq. 8-9: `turbulence SPS;` or { type SPS; Cs 0.1; kappa 0.4; CI 0.0066; }
   s.turbulence = chooseModel(d, "turbulence", {TurbulenceType::none, TurbulenceType::SPS}, s.turbulence, sub);

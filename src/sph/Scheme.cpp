@@ -56,6 +56,9 @@ std::unique_ptr<Scheme> Scheme::create(const SchemeSettings& s) {
   p.cspmMaxCondition = s.cspmMaxCondition;
   p.cspmContinuity = s.cspmContinuity;
   p.cspmWallMean = s.cspmWallMean;
+  p.cspmRegion = s.cspmRegion;
+  p.cspmRegionMin = s.cspmRegionMin;
+  p.cspmRegionMax = s.cspmRegionMax;
   p.smagorinskyCs = s.smagorinskyCs;
   p.vonKarman = s.vonKarman;
   p.spsCI = s.spsCI;

@@ -44,6 +44,10 @@ struct SchemeSettings {
   bool cspmContinuity = false;
   // symmetricCSPM: fluid-boundary pairs use (L_i^{-1} + I)/2 (yes) or the fluid's own L_i^{-1} (no).
   bool cspmWallMean = true;
+  // CSPM / symmetricCSPM only inside this box (region { min (x y z); max (x y z); }), the plain
+  // gradient outside: the correction near a body without the free surface far from it.
+  bool cspmRegion = false;
+  std::array<double, 3> cspmRegionMin{0, 0, 0}, cspmRegionMax{0, 0, 0};
   // SPS (Eq. 8-9): Smagorinsky Cs, von Karman kappa (Bradbrook limit), Yoshizawa C_I.
   TurbulenceType turbulence = TurbulenceType::none;
   double smagorinskyCs = 0.1, vonKarman = 0.4, spsCI = 0.0066;

@@ -236,7 +236,8 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # run before then is an -onBed one). cylinderWalls=dfp: densityFromPressure walls, which let the
   # fluid beside a vertical wall (here the cylinder's face) rise and fall (docs/departures.md).
   # cylinderCorrection=D: the CSPM kernel correction (Eq. 3-4) with minDeterminant D; =CSPM or
-  # =symmetricCSPM: that correction with its default thresholds (docs/models.md)
+  # =symmetricCSPM: that correction with its default thresholds (docs/models.md); =region: CSPM
+  # with its default thresholds only in a box 0.6 m either side of the cylinder's axis
   local dx=$1 cfl=$2 c H tol label ops=() corrLabel=""
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
@@ -246,6 +247,9 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     "") ;;
     CSPM | symmetricCSPM)
       ops+=("echo 'kernelCorrection $cylinderCorrection;' >> constant/sphProperties") corrLabel=-$cylinderCorrection ;;
+    region)
+      ops+=("echo 'kernelCorrection { type CSPM; region { min (6.0 1.9 -1); max (7.2 3.1 2); } }' >> constant/sphProperties")
+      corrLabel=-cspmRegion ;;
     *)
       ops+=("echo 'kernelCorrection { type CSPM; minDeterminant $cylinderCorrection; }' >> constant/sphProperties")
       corrLabel=-cspm$cylinderCorrection ;;
@@ -387,6 +391,7 @@ levelRuns() {  # LEVEL: the level's runs
       cylinderCases 0.035 0.4 A
       cylinderCorrection=0.85 cylinderCases 0.05 0.4 A
       cylinderCorrection=symmetricCSPM cylinderCases 0.05 0.4 A
+      cylinderCorrection=region cylinderCases 0.05 0.4 A
       cylinderHalf 0.05 0.4 paper A
       cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
       breakwaterCases 0.027778 0.4 dfp

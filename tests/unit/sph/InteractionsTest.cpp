@@ -79,6 +79,7 @@ struct Combo {
   KernelCorrectionType corr = KernelCorrectionType::none;
   TurbulenceType turb = TurbulenceType::none;
   bool wallMean = true;  // symmetricCSPM's fluid-boundary pairs
+  bool region = false;   // the correction only in the block's left half (x < 0.065 / 0.035)
 };
 
 SchemeSettings settingsFor(const Combo& c) {
@@ -101,6 +102,11 @@ SchemeSettings settingsFor(const Combo& c) {
   s.kernelCorrection = c.corr;
   s.turbulence = c.turb;
   s.cspmWallMean = c.wallMean;
+  if (c.region) {  // the left half of perturbedBlock's fluid; the paddle's side (x < 0) inside
+    s.cspmRegion = true;
+    s.cspmRegionMin = {-1, -1, -1};
+    s.cspmRegionMax = {c.dim == 2 ? 0.065 : 0.035, 1, 1};
+  }
   s.smagorinskyCs = 2;  // large, so that the SPS stress is well above the tolerance
   s.spsCI = 0.5;
   return s;
@@ -347,9 +353,15 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
         for (int c = 0; c < 3; ++c)
           for (int d = 0; d < 3; ++d) L[c][d] += Vol[j] * rji[c] * gW[d];
       }
-      bool fb = false;
-      Linv[i] = cspmInverse(L, s.dimension, s.cspmMinDeterminant, s.cspmMaxCondition, fb);
-      out.fallbacks += fb;
+      const auto &lo = s.cspmRegionMin, &hi = s.cspmRegionMax;
+      bool inside = true;
+      for (int c = 0; c < 3; ++c)
+        if (c != 1 || s.dimension == 3) inside = inside && r[i][c] >= lo[c] && r[i][c] <= hi[c];
+      if (inside || !s.cspmRegion) {
+        bool fb = false;
+        Linv[i] = cspmInverse(L, s.dimension, s.cspmMinDeterminant, s.cspmMaxCondition, fb);
+        out.fallbacks += fb;
+      }
     }
     if (!sps) continue;
     for (std::size_t j = 0; j < n; ++j) {
@@ -465,6 +477,7 @@ std::string comboName(const Combo& c) {
   std::string n = s.combinationName() + ' ' + toName(c.bnd);
   std::replace(n.begin(), n.end(), ' ', '_');
   if (!c.wallMean) n += "_wallOwn";
+  if (c.region) n += "_region";
   return n;
 }
 
@@ -499,6 +512,14 @@ std::vector<Combo> modelCombos() {
                   v.push_back({dim, KernelType::WendlandC2, visc, diff, bnd, prec,
                                KernelCorrectionType::symmetricCSPM, turb, wallMean});
             }
+  // The correction confined to a region (CSPM's `region`), a few combinations.
+  for (int dim : {2, 3})
+    for (auto prec : {PairPrecision::double_, PairPrecision::single})
+      for (auto [corr, turb] : {std::pair{KernelCorrectionType::CSPM, TurbulenceType::none},
+                                std::pair{KernelCorrectionType::CSPM, TurbulenceType::SPS},
+                                std::pair{KernelCorrectionType::symmetricCSPM, TurbulenceType::none}})
+        v.push_back({dim, KernelType::WendlandC2, ViscosityType::laminar, DensityDiffusionType::Fourtakas,
+                     BoundaryType::modifiedDBC, prec, corr, turb, true, true});
   return v;
 }
 

@@ -82,6 +82,27 @@ TEST(ReadModelSettings, Errors) {
   EXPECT_NE(d.find("maxCondition"), std::string::npos) << d;
 }
 
+// The correction confined to a box: off by default, min and max read (2D: y not checked), errors.
+TEST(ReadModelSettings, CorrectionRegion) {
+  EXPECT_FALSE(read("kernelCorrection CSPM;\n").cspmRegion);
+  const SchemeSettings s = read("kernelCorrection { type CSPM; region { min (6 0 -1); max (7.2 0 1); } }\n");
+  EXPECT_TRUE(s.cspmRegion);
+  EXPECT_DOUBLE_EQ(s.cspmRegionMin[0], 6);
+  EXPECT_DOUBLE_EQ(s.cspmRegionMax[0], 7.2);
+  EXPECT_DOUBLE_EQ(s.cspmRegionMax[2], 1);
+  EXPECT_EQ(s.combinationName(), "2D WendlandC2 laminar none single CSPM") << "a run-time choice";
+  EXPECT_TRUE(
+      read("kernelCorrection { type symmetricCSPM; region { min (0 0 0); max (1 0 1); } }\n").cspmRegion);
+  const std::string a = errorOf("kernelCorrection { type CSPM; region { min (2 0 0); max (1 0 1); } }\n");
+  EXPECT_NE(a.find("max"), std::string::npos) << a;
+  EXPECT_NE(a.find("sphProperties:2"), std::string::npos) << a;
+  const std::string b = errorOf("kernelCorrection { type CSPM; region (0 0 0); }\n");
+  EXPECT_NE(b.find("region"), std::string::npos) << b;
+  EXPECT_NE(b.find("min (x y z)"), std::string::npos) << b;
+  const std::string c = errorOf("kernelCorrection { type CSPM; region { min (0 0 0); } }\n");
+  EXPECT_NE(c.find("max"), std::string::npos) << c;
+}
+
 // The ghost-node walls (docs/boundaries.md): the word, its threshold, and the errors naming the
 // file's line, the key and the valid choices.
 TEST(ReadModelSettings, GhostNodeWalls) {
