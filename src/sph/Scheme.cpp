@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -12,6 +13,35 @@
 namespace sph {
 
 namespace {
+
+std::vector<std::string> words(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> w;
+  for (std::string t; in >> t;) w.push_back(t);
+  std::sort(w.begin(), w.end());
+  return w;
+}
+
+// The error for a combination not built: the built ones a single choice away (one word changed,
+// added or removed), one per line, else all of them.
+std::string notBuiltMessage(const std::string& name, const std::vector<std::string>& built) {
+  const auto want = words(name);
+  std::vector<std::string> near;
+  for (const auto& b : built) {
+    const auto have = words(b);
+    std::vector<std::string> diff;
+    std::set_symmetric_difference(want.begin(), want.end(), have.begin(), have.end(),
+                                  std::back_inserter(diff));
+    if (diff.size() <= 2 && !(diff.size() == 2 && have.size() != want.size())) near.push_back(b);
+  }
+  std::string m =
+      "The scheme combination '" + name +
+      "' is not built (the dimension comes from the particles; kernel, viscosity, " +
+      "densityDiffusion, precision, kernelCorrection, turbulence from constant/sphProperties).\n" +
+      (near.empty() ? "Built combinations:" : "Built combinations one choice away:");
+  for (const auto& b : near.empty() ? built : near) m += "\n  " + b;
+  return m + "\n(" + std::to_string(built.size()) + " built in all; docs/models.md lists the models' sets)";
+}
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -64,9 +94,7 @@ std::unique_ptr<Scheme> Scheme::create(const SchemeSettings& s) {
   p.spsCI = s.spsCI;
   const std::string name = s.combinationName();
   auto forces = makeForceModel(name, p);
-  if (!forces)
-    throw FatalError("The scheme combination '" + name +
-                     "' is not built; built: " + joinNames(builtCombinations()));
+  if (!forces) throw FatalError(notBuiltMessage(name, builtCombinations()));
   auto scheme = std::make_unique<Scheme>(s, std::move(forces));
   scheme->prm_ = p;
   return scheme;

@@ -853,7 +853,7 @@ TEST(InteractionsCreate, BuiltCombinationsAndErrors) {
             ++expected;
           }
   for (const Combo& c : modelCombos())
-    if (c.bnd == BoundaryType::modifiedDBC && c.wallMean) {  // wallMean is a run-time setting
+    if (c.bnd == BoundaryType::modifiedDBC && c.wallMean && !c.region) {  // run-time settings
       const SchemeSettings s = settingsFor(c);
       EXPECT_TRUE(names.count(s.combinationName())) << s.combinationName();
       EXPECT_NO_THROW(Scheme::create(s));
@@ -864,6 +864,20 @@ TEST(InteractionsCreate, BuiltCombinationsAndErrors) {
       settingsFor({2, KernelType::cubicSpline, ViscosityType::laminar, DensityDiffusionType::none,
                    BoundaryType::modifiedDBC, PairPrecision::single, KernelCorrectionType::CSPM});
   EXPECT_THROW(Scheme::create(cubicCspm), FatalError) << "a combination that is not built";
+  {  // its error names the built combinations one choice away, one per line
+    std::string what;
+    try {
+      Scheme::create(cubicCspm);
+    } catch (const FatalError& e) {
+      what = e.what();
+    }
+    EXPECT_NE(what.find("2D cubicSpline laminar none single CSPM' is not built"), std::string::npos) << what;
+    EXPECT_NE(what.find("\n  2D WendlandC2 laminar none single CSPM\n"), std::string::npos) << what;
+    EXPECT_NE(what.find("\n  2D cubicSpline laminar none single\n"), std::string::npos) << what;
+    EXPECT_EQ(what.find("3D WendlandC2"), std::string::npos) << "only the near ones: " << what;
+    EXPECT_NE(what.find(std::to_string(built.size()) + " built"), std::string::npos) << what;
+    EXPECT_NE(what.find("docs/models.md"), std::string::npos) << what;
+  }
   EXPECT_EQ(makeForceModel("4D WendlandC2 laminar none single", PairParams{}), nullptr);
 
   auto message = [](const SchemeSettings& s) {
