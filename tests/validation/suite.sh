@@ -1,11 +1,12 @@
-# The validation ladder (issue 8), sourced by bin/validate for --quick, --standard and --full:
+# The validation ladder (issue 8), sourced by bin/validate for --quick, --standard, --studies, --full:
 # each case over resolutions (and model choices where they matter), every run in
 # $out/<case>/<label>/case with its figures in $out/<case>/<label>/metrics.json, then
 # tests/validation/report.py writes $out/report.md with the tables and the speed-versus-error
 # plots. A run whose metrics.json exists is not run again (delete it to redo).
 #   quick     CI: coarse, short; the error bounds checked are the quick ones (below)
-#   standard  a workstation evening: the tutorials' resolutions and one finer or coarser
-#   full      the paper's resolutions; long (days on 2 cores): see docs/validation.md
+#   standard  a workstation evening: the targets at the tutorials' resolutions (standardRuns)
+#   studies   the studies beside them (studyRuns), in the same folder as standard
+#   full      both and the paper's resolutions; long (days on 2 cores): see docs/validation.md
 # SPH_VALIDATION_ONLY=CASE,CASE (bin/validate --only) runs only those cases (names as in the
 # report: damBreak3D, regularWaves2D-models, ...), or CASE/LABEL only that run; the report
 # covers every run in $out.
@@ -350,6 +351,50 @@ stability() {
   check $PY "$checks/runSummary.py" . --every 4 --stable --json ../metrics.json
 }
 
+# standardRuns: the issues' targets at the tutorials' resolutions, with one coarser and one finer
+# where a 2D run is cheap, the wave models' table and the stability suite: about 6 h on 2 threads
+# (docs/validation.md, "The validation suite", the cost of each run).
+standardRuns() {
+  hydrostaticLadder 5 0.02 0.01 0.005
+  hydrostaticLadder 100 0.01
+  damBreakLadder 0.02 0.01 0.005
+  lobovskyLadder 0.0075 0.005 0.003
+  wavesLadder 20 0.03 0.02 0.012
+  wavesModels 0.02 20
+  wavesLadder 60 0.012 0.02
+  sphericLadder 2 0.0367 0.0275 0.0183
+  sphericLadder 6 0.0275
+  basin3D 0.1 0.05
+  cylinderCases 0.05 0.4 A B
+  breakwaterCases 0.027778 0.4 dfp
+  stability sloshingTank2D sloshingTank2D 10 0.01
+  stability plungingBreaker2D plungingBreaker2D 20 0.015
+}
+
+# studyRuns (--studies): what the docs' studies measured beside the targets: the scheme's options
+# on the waves, the interFoam peer, the cylinder's wall models, feet, half basins, corrections and
+# dx 0.035, the breakwater at its tutorial's dx 0.02, finer stability runs (about 20 h on 2 threads).
+studyRuns() {
+  wavesDissipation 0.02 20
+  wavesNoAbsorption 0.02 60
+  wavesPeer 0.01 0.4 60
+  cylinderFoot=onBed cylinderVisc=artificial cylinderCases 0.05 0.2 A B
+  cylinderFoot=onBed cylinderVisc=artificial cylinderCases 0.05 0.4 A B
+  cylinderFoot=onBed cylinderCases 0.05 0.4 A B
+  cylinderWalls=dfp cylinderCases 0.05 0.4 A
+  cylinderFoot=onBed cylinderWalls=dfp cylinderCases 0.05 0.4 A
+  cylinderHalf 0.05 0.4 dfp A
+  cylinderCases 0.035 0.4 A
+  cylinderCorrection=0.85 cylinderCases 0.05 0.4 A
+  cylinderCorrection=symmetricCSPM cylinderCases 0.05 0.4 A
+  cylinderCorrection=region cylinderCases 0.05 0.4 A
+  cylinderHalf 0.05 0.4 paper A
+  cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
+  breakwaterCases 0.02
+  stability sloshingTank2D sloshingTank2D 10 0.005
+  stability plungingBreaker2D plungingBreaker2D 20 0.01
+}
+
 levelRuns() {  # LEVEL: the level's runs
   local level=$1
   case $level in
@@ -366,40 +411,11 @@ levelRuns() {  # LEVEL: the level's runs
       stability sloshingTank2D sloshingTank2D 4 0.02
       stability plungingBreaker2D plungingBreaker2D 10 0.03
       ;;
-    standard | full)  # the issues' own targets are checked (and reported) as they are
+    standard | studies | full)  # the issues' own targets are checked (and reported) as they are
       hydrostaticTol="" frontTol=0.05 lobovskyTol="" wavesTol=""
-      hydrostaticLadder 5 0.02 0.01 0.005
-      hydrostaticLadder 100 0.01
-      damBreakLadder 0.02 0.01 0.005
-      lobovskyLadder 0.0075 0.005 0.003
-      wavesLadder 20 0.03 0.02 0.012
-      wavesModels 0.02 20
-      wavesDissipation 0.02 20
-      wavesNoAbsorption 0.02 60
-      wavesLadder 60 0.012 0.02
-      wavesPeer 0.01 0.4 60
-      sphericLadder 2 0.0367 0.0275 0.0183
-      sphericLadder 6 0.0275
-      basin3D 0.1 0.05
-      cylinderFoot=onBed cylinderVisc=artificial cylinderCases 0.05 0.2 A B
-      cylinderFoot=onBed cylinderVisc=artificial cylinderCases 0.05 0.4 A B
-      cylinderFoot=onBed cylinderCases 0.05 0.4 A B
-      cylinderCases 0.05 0.4 A B
-      cylinderWalls=dfp cylinderCases 0.05 0.4 A
-      cylinderFoot=onBed cylinderWalls=dfp cylinderCases 0.05 0.4 A
-      cylinderHalf 0.05 0.4 dfp A
-      cylinderCases 0.035 0.4 A
-      cylinderCorrection=0.85 cylinderCases 0.05 0.4 A
-      cylinderCorrection=symmetricCSPM cylinderCases 0.05 0.4 A
-      cylinderCorrection=region cylinderCases 0.05 0.4 A
-      cylinderHalf 0.05 0.4 paper A
-      cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
-      breakwaterCases 0.027778 0.4 dfp
-      breakwaterCases 0.02
-      stability sloshingTank2D sloshingTank2D 10 0.01
-      stability sloshingTank2D sloshingTank2D 10 0.005
-      stability plungingBreaker2D plungingBreaker2D 20 0.015
-      stability plungingBreaker2D plungingBreaker2D 20 0.01
+      [ "$level" = studies ] || standardRuns
+      # --standard --only CASE[/LABEL] finds the studies' runs too, so each documented command runs
+      [ "$level" = standard ] && [ -z "${SPH_VALIDATION_ONLY:-}" ] || studyRuns
       if [ "$level" = full ]; then
         damBreakLadder 0.0025
         lobovskyLadder 0.002
@@ -412,7 +428,12 @@ levelRuns() {  # LEVEL: the level's runs
 }
 
 suite() {
-  local level=$1
+  local level=$1 r
+  if [ -n "${SPH_VALIDATION_LIST:-}" ]; then  # bin/validate --list: the level's runs, one a line
+    suiteDry=1 levelRuns "$level"
+    for r in $suiteRuns; do echo "$r"; done
+    return 0
+  fi
   if [[ "${SPH_VALIDATION_ONLY:-}" == */* ]]; then  # a dry pass names the level's runs first
     suiteDry=1 levelRuns "$level"
     onlyUnknown || return 1
@@ -421,6 +442,6 @@ suite() {
   export checks
   levelRuns "$level"
   cd "$root" || exit 1
-  $PY "$root/tests/validation/report.py" "$out" --level "$level"
+  $PY "$root/tests/validation/report.py" "$out" --level "${level/studies/standard}"
   return $suiteFailed
 }
