@@ -638,6 +638,14 @@ TEST(InteractionsReference, TermsAreSignificant) {
   symOwn.cspmWallMean = false;
   EXPECT_GT(maxRelDiff(symCspm, symOwn, false), 2e-4) << "symmetricCSPM, wallMean no: L_i^{-1} in wall pairs";
   EXPECT_GT(maxRelDiff(s, sps, false), 1e-3) << "SPS stress (Eq. 8-9, 12)";
+  // The region (the left half, as the `_region` cross-checks): it differs from both the whole
+  // correction and none (above the single-precision tolerance), so a loop that ignored it either
+  // way would fail those checks.
+  SchemeSettings half = settingsFor({3, KernelType::WendlandC2, ViscosityType::laminar,
+                                     DensityDiffusionType::none, BoundaryType::DBC, PairPrecision::double_,
+                                     KernelCorrectionType::CSPM, TurbulenceType::none, true, true});
+  EXPECT_GT(maxRelDiff(cspm, half, false), 2e-4) << "CSPM's region: the right half uncorrected (6e-4)";
+  EXPECT_GT(maxRelDiff(s, half, false), 1e-3) << "CSPM's region: the left half corrected";
   mdbc.boundary = BoundaryType::modifiedDBC;
   art.viscosity = ViscosityType::artificial;
   inviscid.nu0 = 0;
