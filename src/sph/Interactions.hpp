@@ -432,8 +432,10 @@ class Interactions final : public ForceModel {
       for (std::size_t ci = 0; ci < occ.size(); ++ci) {
         const std::uint32_t cell = occ[ci];
         const std::uint32_t b = cells.begin(cell), e = cells.end(cell);
+        // Only CSPM's region needs L (and then only inside it); SPS and Antuono need every particle.
+        constexpr bool kAll = Turb::active || kGrad;
         bool any = false;
-        for (std::uint32_t i = b; i < e; ++i) any |= type[i] == 0;
+        for (std::uint32_t i = b; i < e; ++i) any |= type[i] == 0 && (kAll || inRegion(px[i], py[i], pz[i]));
         if (!any) continue;
         const auto c = cells.centre(cell);
         const int n = stage<false, true>(ps, cells, cell, s, c);
@@ -441,7 +443,7 @@ class Interactions final : public ForceModel {
         const T* __restrict svx = s.vx.data(), * __restrict svy = s.vy.data(), * __restrict svz = s.vz.data();
         const T* __restrict sV = s.V.data(), * __restrict sfl = s.fl.data(), * __restrict srho = s.rho.data();
         for (std::uint32_t i = b; i < e; ++i) {
-          if (type[i] != 0) continue;
+          if (type[i] != 0 || (!kAll && !inRegion(px[i], py[i], pz[i]))) continue;  // Linv_ stays I
           const T xi = T(px[i] - c[0]), yi = T(py[i] - c[1]), zi = T(pz[i] - c[2]);
           const T vxi = T(vx[i]), vyi = T(vy[i]), vzi = T(vz[i]), rhoi = T(rho[i]);
           // L packed (xx, xy, xz, yy, yz, zz); G row-major over (x, y, z) (2D: y terms unused).
