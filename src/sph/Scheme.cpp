@@ -42,6 +42,7 @@ std::string notBuiltMessage(const std::string& name, const std::vector<std::stri
   for (const auto& b : near.empty() ? built : near) m += "\n  " + b;
   return m + "\n(" + std::to_string(built.size()) + " built in all; docs/models.md lists the models' sets)";
 }
+
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
