@@ -2,9 +2,12 @@
 """Waves on a vertical cylinder (tutorials/verticalCylinder3D, paper §6) against MacCamy & Fuchs
 (formulas.md (c), as bin/plotPostProcessing computes it): the in-line force F_x and the
 overturning moment about the bed (M_y about the CofR on the bed) over a steady window, each
-amplitude half the mean range per wave period, as ratios to the linear theory's. Exits 1 when
-they are off by more than --tol (case A); for the steeper case B the excess over linear theory
-is the figure (the paper: 12 % force, 15 % moment)."""
+amplitude half the mean range per wave period, and the first harmonic's amplitude (a least-squares
+fit of mean, first and second harmonic per period, averaged over the periods), as ratios to the
+linear theory's. Particle noise lifts the half range but not the first harmonic, the part linear
+theory predicts (session 24: 5 N of a 67 N first harmonic in one run). Exits 1 when either is off
+by more than --tol (case A); for the steeper case B the excess over linear theory is the figure
+(the paper: 12 % force, 15 % moment)."""
 import argparse
 import importlib.machinery
 import importlib.util
@@ -29,6 +32,19 @@ def amplitude(t, v, T):
     n = int((t[-1] - t[0]) / T)
     r = [np.ptp(v[(t >= t[0] + k * T) & (t < t[0] + (k + 1) * T)]) for k in range(n)]
     return 0.5 * float(np.mean(r)) if r else float("nan")
+
+
+def harmonic(t, v, T):
+    """The first harmonic's amplitude, fitted with the mean and the second harmonic over each whole
+    period of the record, averaged over the periods."""
+    n, w, amps = int((t[-1] - t[0]) / T), 2 * np.pi / T, []
+    for k in range(n):
+        s = (t >= t[0] + k * T) & (t < t[0] + (k + 1) * T)
+        ts = t[s]
+        A = np.c_[np.ones_like(ts), np.cos(w * ts), np.sin(w * ts), np.cos(2 * w * ts), np.sin(2 * w * ts)]
+        c = np.linalg.lstsq(A, v[s], rcond=None)[0]
+        amps.append(np.hypot(c[1], c[2]))
+    return float(np.mean(amps)) if amps else float("nan")
 
 
 def main():
@@ -58,10 +74,14 @@ def main():
     Fa = a.factor * amplitude(f[sel, 0], f[sel, 1], a.T)
     Ma = a.factor * amplitude(m[sel, 0], m[sel, 2], a.T)
     ef, em = Fa / F0 - 1, Ma / M0 - 1
+    F1 = a.factor * harmonic(f[sel, 0], f[sel, 1], a.T)
+    M1 = a.factor * harmonic(m[sel, 0], m[sel, 2], a.T)
+    ef1, em1 = F1 / F0 - 1, M1 / M0 - 1
     print("%s: " % a.name + "cylinder a = %g m, H = %g m, T = %g s, d = %g m, window %g-%g s" % (a.a, a.H, a.T, a.d, *a.window) +
           (", loads x %g (symmetry)" % a.factor if a.factor != 1 else ""))
     print("  force amplitude  %.3f N   MacCamy & Fuchs %.3f N    %+.1f %%" % (Fa, F0, 100 * ef))
     print("  moment amplitude %.3f N m MacCamy & Fuchs %.3f N m  %+.1f %%" % (Ma, M0, 100 * em))
+    print("  first harmonic: force %.3f N (%+.1f %%), moment %.3f N m (%+.1f %%)" % (F1, 100 * ef1, M1, 100 * em1))
     extra = {}
     g = latest(a.case, "surfaceElevation", "surfaceElevation.dat")
     if g is not None:  # linear theory scales with H: the loads against the height that arrives
@@ -73,8 +93,8 @@ def main():
         print("  incident height at the first gauge, %g-%g s: %.4f m = %.3f H; against MacCamy & Fuchs for it:"
               " force %+.1f %%, moment %+.1f %%" % (*a.incident, Hin, Hin / a.H, 100 * extra["forceErrorIncident"],
                                                    100 * extra["momentErrorIncident"]))
-    ok = a.tol is None or (abs(ef) <= a.tol and abs(em) <= a.tol)
-    figures = dict(forceError=ef, momentError=em, ok=bool(ok), **extra)
+    ok = a.tol is None or max(abs(ef), abs(em), abs(ef1), abs(em1)) <= a.tol
+    figures = dict(forceError=ef, momentError=em, forceError1st=ef1, momentError1st=em1, ok=bool(ok), **extra)
     if a.prefix:
         figures = {a.prefix + k[0].upper() + k[1:]: v for k, v in figures.items()}
     metrics.save(a.json, **figures)
