@@ -272,6 +272,8 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
       check $PY "$checks/cylinderForce.py" . --H $H --window 9 13 --name cylinderPressure --prefix surface \
         --json ../metrics.json
     fi
+    # p and u_x per height under the x = 4 m gauge before the scattered waves return (reported)
+    [ ! -d postProcessing/incidentWave ] || check $PY "$checks/incidentKinematics.py" . --H $H
   done
 }
 
