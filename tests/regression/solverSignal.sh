@@ -1,6 +1,6 @@
 #!/bin/bash
 # SIGTERM (and SIGINT) make the solver write the current time and exit 0; the run then
-# continues from that folder.
+# continues from that folder. The process is named wcsphSolver (pkill wcsphSolver finds it).
 . "$(dirname "$0")/common.sh.inc"
 freshCase solverSignal damBreak2D
 setKey system/setupDict dx 0.02
@@ -11,6 +11,8 @@ for sig in TERM INT; do
   wcsphSolver > log.$sig 2>&1 &
   pid=$!
   sleep 3
+  # the process keeps its name after its one re-exec (ThreadPolicy.cpp), so pkill and top find it
+  [ "$(cat /proc/$pid/comm 2>/dev/null)" = wcsphSolver ] || fail "process name '$(cat /proc/$pid/comm)', not wcsphSolver"
   kill -$sig $pid
   rc=0; wait $pid || rc=$?
   [ $rc -eq 0 ] || fail "SIG$sig: exit status $rc; $(tail -3 log.$sig)"
