@@ -5,7 +5,8 @@ the body's scattered waves come back, the first harmonics of eta, p and u_x, and
 u_x to linear theory for that eta (formulas.md (a)):
     p = rho g eta cosh(k z) / cosh(k d),   u = w eta cosh(k z) / sinh(k d)   (z above the bed).
 A ratio below 1 at a right eta is kinematics the wave does not carry (the loads on a body follow
-the pressure and the acceleration, not the height).
+the pressure and the acceleration, not the height). A phase is the degrees by which the probe's
+first harmonic leads eta's in time.
 
     incidentKinematics.py CASE [--gauge 0] [--probes incidentWave] [--window 7 9.4] [--T 1.2] [--d 0.5]
 """
