@@ -34,16 +34,19 @@ def amplitude(t, v, T):
     return 0.5 * float(np.mean(r)) if r else float("nan")
 
 
+def first_harmonic(ts, v, w):
+    """Complex amplitude c of v ~ Re(c exp(i w t)), fitted with the mean and the second harmonic
+    (least squares; blind to noise well above w). Shared by linearBasin.py and incidentKinematics.py."""
+    A = np.c_[np.ones_like(ts), np.cos(w * ts), np.sin(w * ts), np.cos(2 * w * ts), np.sin(2 * w * ts)]
+    c = np.linalg.lstsq(A, v, rcond=None)[0]
+    return complex(c[1], -c[2])
+
+
 def harmonic(t, v, T):
-    """The first harmonic's amplitude, fitted with the mean and the second harmonic over each whole
-    period of the record, averaged over the periods."""
-    n, w, amps = int((t[-1] - t[0]) / T), 2 * np.pi / T, []
-    for k in range(n):
-        s = (t >= t[0] + k * T) & (t < t[0] + (k + 1) * T)
-        ts = t[s]
-        A = np.c_[np.ones_like(ts), np.cos(w * ts), np.sin(w * ts), np.cos(2 * w * ts), np.sin(2 * w * ts)]
-        c = np.linalg.lstsq(A, v[s], rcond=None)[0]
-        amps.append(np.hypot(c[1], c[2]))
+    """The first harmonic's amplitude over each whole period of the record, averaged over the periods."""
+    n, w = int((t[-1] - t[0]) / T), 2 * np.pi / T
+    amps = [abs(first_harmonic(t[s], v[s], w))
+            for s in ((t >= t[0] + k * T) & (t < t[0] + (k + 1) * T) for k in range(n))]
     return float(np.mean(amps)) if amps else float("nan")
 
 

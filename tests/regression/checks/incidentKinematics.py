@@ -19,15 +19,9 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cylinderForce import first_harmonic  # noqa: E402
 from linearBasin import waves  # noqa: E402
 from records import latest  # noqa: E402
-
-
-def first_harmonic(t, v, w):
-    """Complex amplitude c of v ~ Re(c exp(i w t)) + mean + second harmonic (least squares)."""
-    A = np.c_[np.ones_like(t), np.cos(w * t), np.sin(w * t), np.cos(2 * w * t), np.sin(2 * w * t)]
-    c = np.linalg.lstsq(A, v, rcond=None)[0]
-    return complex(c[1], -c[2])
 
 
 def probe_points(path):

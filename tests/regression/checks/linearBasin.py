@@ -118,10 +118,7 @@ def periods(t, v, start, T, harmonic=False):
     while t0 + T <= t[-1] + 1e-9:
         s = (t >= t0 - 1e-9) & (t < t0 + T - 1e-9)
         if harmonic:
-            ts = t[s]
-            A = np.stack([np.ones_like(ts), np.cos(w * ts), np.sin(w * ts), np.cos(2 * w * ts), np.sin(2 * w * ts)], 1)
-            c = np.linalg.lstsq(A, v[s], rcond=None)[0]
-            out.append((t0, float(math.hypot(c[1], c[2]))))
+            out.append((t0, float(abs(cylinderForce.first_harmonic(t[s], v[s], w)))))
         else:
             out.append((t0, 0.5 * float(np.ptp(v[s]))))
         t0 += T
