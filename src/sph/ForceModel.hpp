@@ -20,6 +20,10 @@ class GhostExchange;
 // boundary particles) and density rate (all particles).
 struct Rates {
   std::vector<real> ax, ay, az, drho;
+  // Particle shifting only (src/sph/shifting): dr/dt of the shift, filled by an evaluation
+  // made with wantShift set (the integrator's last one of the step); empty otherwise.
+  std::vector<real> sx, sy, sz;
+  bool wantShift = false;
   void resize(std::size_t n) {
     ax.resize(n);
     ay.resize(n);
@@ -56,6 +60,9 @@ struct PairParams {
   std::array<double, 3> cspmRegionMin{0, 0, 0}, cspmRegionMax{0, 0, 0};
   // SPS (Eq. 8-9): Smagorinsky constant, von Karman constant, Yoshizawa's C_I.
   double smagorinskyCs = 0.1, vonKarman = 0.4, spsCI = 0.0066;
+  // Fickian shifting (src/sph/shifting/FickianShifting.hpp): coefficient A, free-surface div r.
+  bool shifting = false;
+  double shiftingCoefficient = 2, shiftingFreeSurface = 2.75;
 };
 
 class ForceModel {

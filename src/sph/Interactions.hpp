@@ -39,6 +39,7 @@
 #include "sph/GhostExchange.hpp"
 #include "sph/SimdMath.hpp"
 #include "sph/kernelCorrection/NoKernelCorrection.hpp"
+#include "sph/shifting/FickianShifting.hpp"
 #include "sph/turbulence/NoTurbulence.hpp"
 
 namespace sph {
@@ -117,6 +118,7 @@ class Interactions final : public ForceModel {
         }
     }
     fluidPass(ps, cells, rates, st);
+    if (prm_.shifting && rates.wantShift) fickianShifting<Dim, T>(ps, cells, V_.data(), ker_, prm_, rates);
     return st;
   }
 

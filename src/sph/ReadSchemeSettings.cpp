@@ -140,6 +140,22 @@ SchemeSettings readSchemeSettings(const Dictionary& d, const PhysicalProperties&
     s.vonKarman = positive(*sub, "kappa", s.vonKarman, true);
     s.spsCI = positive(*sub, "CI", s.spsCI, true);
   }
+  // Particle shifting: `shifting fickian;` or { type fickian; coefficient 2; freeSurface 2.75; }
+  s.shifting = chooseModel(d, "shifting", {ShiftingType::none, ShiftingType::fickian}, s.shifting, sub);
+  if (sub && s.shifting == ShiftingType::none)
+    for (const char* key : {"coefficient", "freeSurface"})
+      if (sub->found(key))
+        sub->error(key, std::string("only with type fickian: type none shifts nothing, so ") + key +
+                            " would be ignored");
+  if (sub && s.shifting == ShiftingType::fickian) {
+    s.shiftingCoefficient = positive(*sub, "coefficient", s.shiftingCoefficient, true);
+    if (sub->found("freeSurface")) {
+      s.shiftingFreeSurface = sub->getScalar("freeSurface");
+      if (!(s.shiftingFreeSurface > 0 && s.shiftingFreeSurface <= dimension))
+        sub->error("freeSurface", "expected div r's threshold in (0, " + std::to_string(dimension) + "] (" +
+                                      std::to_string(dimension) + " in a full kernel support)");
+    }
+  }
   return s;
 }
 

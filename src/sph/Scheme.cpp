@@ -93,6 +93,9 @@ std::unique_ptr<Scheme> Scheme::create(const SchemeSettings& s) {
   p.smagorinskyCs = s.smagorinskyCs;
   p.vonKarman = s.vonKarman;
   p.spsCI = s.spsCI;
+  p.shifting = s.shifting == ShiftingType::fickian;
+  p.shiftingCoefficient = s.shiftingCoefficient;
+  p.shiftingFreeSurface = s.shiftingThreshold();
   const std::string name = s.combinationName();
   auto forces = makeForceModel(name, p);
   if (!forces) throw FatalError(notBuiltMessage(name, builtCombinations()));

@@ -62,6 +62,7 @@ const char* toName(KernelCorrectionType k) {
 }
 const char* toName(TurbulenceType t) { return t == TurbulenceType::SPS ? "SPS" : "none"; }
 const char* toName(IntegratorType i) { return i == IntegratorType::symplectic ? "symplectic" : "verlet"; }
+const char* toName(ShiftingType t) { return t == ShiftingType::fickian ? "fickian" : "none"; }
 const char* toName(PairPrecision p) { return p == PairPrecision::single ? "single" : "double"; }
 
 KernelType kernelFromName(const std::string& w) {
@@ -98,6 +99,8 @@ void SchemeSettings::validate() const {
   require(beta >= 0 && beta <= 1, "beta must be in [0, 1]");
   require(cspmMinDeterminant >= 0 && cspmMaxCondition > 0, "CSPM thresholds must be >= 0 and > 0");
   require(smagorinskyCs >= 0 && vonKarman >= 0 && spsCI >= 0, "SPS constants must be >= 0");
+  require(shiftingCoefficient >= 0 && shiftingFreeSurface >= 0 && shiftingFreeSurface <= dimension,
+          "shifting coefficient must be >= 0 and freeSurface in [0, dimension]");
   require(verletSteps >= 1, "verletSteps must be >= 1");
   require(cflNumber > 0 && cflNumber <= 1, "cflNumber must be in (0, 1]");
   require(maxDeltaT > 0, "maxDeltaT must be > 0");

@@ -15,6 +15,7 @@ enum class BoundaryType { modifiedDBC, DBC, ghostNodeDBC };
 enum class KernelCorrectionType { none, CSPM, symmetricCSPM };  // Eq. 3-4; symmetricCSPM: (L_i^-1 + L_j^-1)/2
 enum class TurbulenceType { none, SPS };                        // Eq. 8-9
 enum class IntegratorType { symplectic, verlet };
+enum class ShiftingType { none, fickian };  // src/sph/shifting/FickianShifting.hpp
 // Arithmetic of the per-pair loop. Positions are float64 either way; in `single` the pair
 // terms are formed in float from float64 position differences (as DualSPHysics does).
 enum class PairPrecision { single, double_ };
@@ -51,6 +52,14 @@ struct SchemeSettings {
   // SPS (Eq. 8-9): Smagorinsky Cs, von Karman kappa (Bradbrook limit), Yoshizawa C_I.
   TurbulenceType turbulence = TurbulenceType::none;
   double smagorinskyCs = 0.1, vonKarman = 0.4, spsCI = 0.0066;
+  // Fickian particle shifting (Lind et al. 2012, Skillen et al. 2013): dr = -A h |u| dt grad C,
+  // not where div r < shiftingFreeSurface (the free surface; 0: the dimension's default, 1.5 in
+  // 2D, 2.75 in 3D). Run-time: a pass after the step's last force evaluation.
+  ShiftingType shifting = ShiftingType::none;
+  double shiftingCoefficient = 2, shiftingFreeSurface = 0;
+  double shiftingThreshold() const {
+    return shiftingFreeSurface > 0 ? shiftingFreeSurface : (dimension == 2 ? 1.5 : 2.75);
+  }
   BoundaryType boundary = BoundaryType::modifiedDBC;
   double beta = 0.7;  // modified DBC blending, Eq. 13
   // Modified DBC: after Eq. 13 the boundary particle's density is set from its pressure
@@ -102,6 +111,7 @@ const char* toName(KernelCorrectionType);
 const char* toName(TurbulenceType);
 const char* toName(IntegratorType);
 const char* toName(PairPrecision);
+const char* toName(ShiftingType);
 KernelType kernelFromName(const std::string&);
 ViscosityType viscosityFromName(const std::string&);
 DensityDiffusionType densityDiffusionFromName(const std::string&);

@@ -80,7 +80,11 @@ RunState fallbackState(const ParticleStore& ps, const Dictionary* setupDict, con
 void printScheme(const SchemeSettings& s, std::size_t n, std::size_t nFluid, const Communicator& comm) {
   std::cout << "Scheme: " << s.combinationName() << ", " << toName(s.boundary) << " walls";
   if (s.boundary == BoundaryType::modifiedDBC) std::cout << " (beta " << s.beta << ")";
-  std::cout << ", " << toName(s.integrator) << " integration (CFL " << s.cflNumber << ")\n";
+  std::cout << ", " << toName(s.integrator) << " integration (CFL " << s.cflNumber << ")";
+  if (s.shifting != ShiftingType::none)
+    std::cout << ", " << toName(s.shifting) << " shifting (A " << s.shiftingCoefficient
+              << ", free surface div r < " << s.shiftingThreshold() << ")";
+  std::cout << "\n";
   std::cout << "  dx = " << s.dx << " m, h = " << s.h() << " m, c0 = " << s.c0 << " m/s, rho0 = " << s.rho0
             << " kg/m3, nu = " << s.nu0 << " m2/s";
   if (s.viscosity == ViscosityType::artificial) std::cout << ", alpha = " << s.alpha;

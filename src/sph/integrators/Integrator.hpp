@@ -7,6 +7,7 @@
 // step() calls evaluate(extra) for each force evaluation it needs; `extra` bounds how far any
 // particle has moved since the step began, so that the caller can re-sort its neighbour
 // list first (and then calls reorder() so that the scratch follows the store's new order).
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -41,11 +42,23 @@ class Integrator {
   virtual double evaluationTime(int k, double dt) const = 0;
   // max over particles of |r^{n+1} - r^n| in the last step.
   double stepDisplacement() const { return stepDisplacement_; }
+  // Particle shifting: the most a shift may move a particle in one step [m].
+  void setShiftLimit(double d) { shiftLimit_ = d; }
 
  protected:
   explicit Integrator(double rho0) : rho0_(rho0) {}
   double rho0_;
   double stepDisplacement_ = 0;
+  double shiftLimit_ = 0;
+  // dt times the shift rate of particle i, its length capped at shiftLimit_.
+  static void cappedShift(const Rates& r, std::size_t i, double dt, double limit, double d[3]) {
+    d[0] = dt * r.sx[i], d[1] = dt * r.sy[i], d[2] = dt * r.sz[i];
+    const double len2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (len2 > limit * limit) {
+      const double f = limit / std::sqrt(len2);
+      d[0] *= f, d[1] *= f, d[2] *= f;
+    }
+  }
 };
 
 }  // namespace sph

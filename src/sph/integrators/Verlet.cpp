@@ -18,6 +18,7 @@ void Verlet::reset(const ParticleStore& ps) {
 
 void Verlet::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate& evaluate) {
   if (vxm_.size() != ps.size()) reset(ps);
+  rates.wantShift = true;
   evaluate(0.0);  // a^n, D^n
   const std::size_t n = ps.size();
   x0_.resize(n);
@@ -34,6 +35,8 @@ void Verlet::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate& ev
   const std::uint8_t* type = ps.type.data();
   double *x0 = x0_.data(), *y0 = y0_.data(), *z0 = z0_.data();
   real *vxm = vxm_.data(), *vym = vym_.data(), *vzm = vzm_.data(), *rhom = rhom_.data();
+  const bool shift = rates.sx.size() >= ps.owned();
+  const double limit = shiftLimit_;
   double maxD2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxD2)
   for (std::size_t i = 0; i < ps.owned(); ++i) {
@@ -48,6 +51,13 @@ void Verlet::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate& ev
       x[i] += dt * vx[i] + hdt2 * ax[i];
       y[i] += dt * vy[i] + hdt2 * ay[i];
       z[i] += dt * vz[i] + hdt2 * az[i];
+      if (shift) {
+        double d[3];
+        cappedShift(rates, i, dt, limit, d);
+        x[i] += d[0];
+        y[i] += d[1];
+        z[i] += d[2];
+      }
       const double ux = (euler ? double(vx[i]) : double(vxm[i])) + dt2 * ax[i];
       const double uy = (euler ? double(vy[i]) : double(vym[i])) + dt2 * ay[i];
       const double uz = (euler ? double(vz[i]) : double(vzm[i])) + dt2 * az[i];
