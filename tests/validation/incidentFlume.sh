@@ -5,20 +5,24 @@
 # at the cylinder's face (6.37 m) and axis (6.6 m) on the centre line, each as a crossing
 # (surfaceElevation) and from the column's volume (meanLevel); p and U every 5 cm up the column
 # at x = 6 m. A few minutes a run at dx 0.05 on 2 threads, against the basin's 35 minutes.
-#   [hCoef=C] [absorption=no] tests/validation/incidentFlume.sh DIR DX
+#   [hCoef=C] [absorption=no] [models='TEXT'] [dim=2] [width=W] tests/validation/incidentFlume.sh DIR DX
 # Prints the first harmonic of eta per period at each gauge over H/2, the mean at the axis over
 # the cylinder's window 9-13 s (emptyBasin.py), and the kinematics at x = 6 m per the volume
 # gauge's eta (incidentKinematics.py). hCoef=C: h = C dx, with ceil(2C) wall layers and a paddle
-# as thick (the kernel's support); absorption=no: the paddle's active absorption off.
+# as thick (the kernel's support); absorption=no: the paddle's active absorption off; models:
+# entries appended to constant/sphProperties (e.g. 'shifting fickian;'); dim=2: the same case in
+# the x-z plane (2D kernel, no y), to tell what is 3D's from what is the scheme's; width: the
+# flume's width in m (default 0.4; whole spacings, at least 4).
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
-[ $# -eq 2 ] || { echo "usage: [hCoef=C] [absorption=no] incidentFlume.sh DIR DX" >&2; exit 1; }
+[ $# -eq 2 ] || { echo "usage: [hCoef=C] [absorption=no] [models=TEXT] [dim=2] [width=W] incidentFlume.sh DIR DX" >&2; exit 1; }
 dir=$1 dx=$2
-for v in dx hCoef; do
+for v in dx hCoef width; do
   val=${!v:-}
   [ -z "$val" ] || [[ "$val" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "incidentFlume.sh: $v '$val': expected a positive number" >&2; exit 1; }
 done
 case "${absorption:-yes}" in yes | no) ;; *) echo "incidentFlume.sh: absorption '$absorption': expected yes or no" >&2; exit 1 ;; esac
+case "${dim:-3}" in 2 | 3) ;; *) echo "incidentFlume.sh: dim '$dim': expected 2 or 3" >&2; exit 1 ;; esac
 . "$root/etc/bashrc"
 PY=${PY:-/usr/bin/python3}
 rm -rf "$dir"
@@ -27,10 +31,12 @@ cp -r "$root/tutorials/waveBasin3D" "$dir"
 cd "$dir"
 rm -f Allrun Allclean
 cp "$root/tutorials/verticalCylinder3D/constant/sphProperties" "$root/tutorials/verticalCylinder3D/constant/waveProperties" constant/
-echo "periodic        (y);" >> constant/sphProperties
+[ "${dim:-3}" = 2 ] || echo "periodic        (y);" >> constant/sphProperties
 sed -i 's/^    cflNumber  *0.2;/    cflNumber   0.4;/' constant/sphProperties
-# the width: whole lattice spacings, about 0.4 m
-read -r W yc <<< "$($PY -c "n = max(4, round(0.4 / $dx)); print('%.10g %.10g' % (n * $dx, n * $dx / 2))")"
+[ -z "${models:-}" ] || echo "$models" >> constant/sphProperties
+# the width: whole lattice spacings, about 0.4 m (or width)
+read -r W yc <<< "$($PY -c "n = max(4, round(${width:-0.4} / $dx)); print('%.10g %.10g' % (n * $dx, n * $dx / 2))")"
+[ "${dim:-3}" = 3 ] || W=0 yc=0
 f=system/setupDict
 sed -i "s/^dx .*/dx          $dx;/; s/(12.1 2  1.5)/(12.1 $W 1.5)/; s/(12 2 0.8)/(12 $W 0.8)/; s/(0.2 2 0.8)/(0.2 $W 0.8)/; s/(12 2 0.5)/(12 $W 0.5)/" $f
 if [ -n "${hCoef:-}" ]; then
@@ -40,6 +46,7 @@ if [ -n "${hCoef:-}" ]; then
   sed -i "s/^\(dx .*\)/\1\nwallLayout { layers $N; }/; s/min (-0.1 0 -0.1);/min ($dmin 0 -0.4);/" $f
   sed -i "s/max (12.1 $W 1.5);/max (12.4 $W 1.5);/; s/        min     (0 0 0);/        min     ($wx 0 0);/; s/        min     (0.05 0 0);/        min     ($px 0 0);/" $f
 fi
+[ "${dim:-3}" = 3 ] || sed -i 's/^dimension .*/dimension   2;/; s/open    (yMin yMax zMax);.*/open    (zMax);/' $f
 [ "${absorption:-yes}" = yes ] || sed -i 's/activeAbsorption yes;/activeAbsorption no; /' constant/waveProperties
 grep -q "(12 $W 0.5)" $f || { echo "incidentFlume.sh: the water box of waveBasin3D's setupDict was not found" >&2; exit 1; }
 g="(1 $yc) (2 $yc) (3 $yc) (4 $yc) (5 $yc) (6 $yc) (6.37 $yc) (6.6 $yc) (7 $yc) (8 $yc)"

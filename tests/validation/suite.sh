@@ -242,6 +242,9 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # cylinderEmpty=yes: the same basin without the cylinder (its loads objects dropped, a gauge on
   # its axis added), label -noCylinder: the wave that would reach the axis, and the run with the
   # cylinder (the same label without -noCylinder, if it exists) against it (emptyBasin.py).
+  # cylinderPrecision=double: the pair loop in double precision (label -double): in float the
+  # round-off breaks the basin's symmetry across y, and a 3D lattice instability grown from it
+  # takes the wave's height (docs/validation.md, session 26).
   local dx=$1 cfl=$2 c H tol label ops=() corrLabel=""
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
@@ -258,6 +261,7 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
       ops+=("echo 'kernelCorrection { type CSPM; minDeterminant $cylinderCorrection; }' >> constant/sphProperties")
       corrLabel=-cspm$cylinderCorrection ;;
   esac
+  [ "${cylinderPrecision:-single}" = single ] || ops+=("echo 'precision $cylinderPrecision;' >> constant/sphProperties")
   if [ "${cylinderEmpty:-}" = yes ]; then
     ops+=("perl -0pi -e 's/    cylinder[^\\n]*\\n    \\{.*?\\n    \\}\\n//s' system/setupDict"
       "perl -0pi -e 's/    (cylinder|cylinderPressure|facePressure) [^\\n]*\\n    \\{.*?\\n    \\}\\n//sg' system/controlDict"
@@ -271,6 +275,7 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [ "${cylinderFoot:-}" = onBed ] && label=$label-onBed
     [ "${cylinderWalls:-paper}" = paper ] || label=$label-$cylinderWalls
     label=$label$corrLabel
+    [ "${cylinderPrecision:-single}" = single ] || label=$label-$cylinderPrecision
     [ "${cylinderEmpty:-}" = yes ] && label=$label-noCylinder
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
@@ -408,6 +413,8 @@ studyRuns() {
   cylinderCorrection=symmetricCSPM cylinderCases 0.05 0.4 A
   cylinderCorrection=region cylinderCases 0.05 0.4 A
   cylinderEmpty=yes cylinderCases 0.05 0.4 A
+  cylinderPrecision=double cylinderCases 0.05 0.4 A
+  cylinderPrecision=double cylinderEmpty=yes cylinderCases 0.05 0.4 A
   cylinderHalf 0.05 0.4 paper A
   cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
   breakwaterCases 0.02
