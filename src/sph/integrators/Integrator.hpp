@@ -50,14 +50,14 @@ class Integrator {
   double rho0_;
   double stepDisplacement_ = 0;
   double shiftLimit_ = 0;
-  // dt times the shift rate of particle i, its length capped at shiftLimit_.
-  static void cappedShift(const Rates& r, std::size_t i, double dt, double limit, double d[3]) {
-    d[0] = dt * r.sx[i], d[1] = dt * r.sy[i], d[2] = dt * r.sz[i];
+  // Moves particle i by dt times its shift rate, the move's length capped at `limit`.
+  static void shift(const Rates& r, std::size_t i, double dt, double limit, double& x, double& y, double& z) {
+    double d[3] = {dt * r.sx[i], dt * r.sy[i], dt * r.sz[i]};
     const double len2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    if (len2 > limit * limit) {
-      const double f = limit / std::sqrt(len2);
-      d[0] *= f, d[1] *= f, d[2] *= f;
-    }
+    const double f = len2 > limit * limit ? limit / std::sqrt(len2) : 1.0;
+    x += f * d[0];
+    y += f * d[1];
+    z += f * d[2];
   }
 };
 

@@ -69,7 +69,7 @@ void Symplectic::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate
     const std::uint8_t* type = ps.type.data();
     const double *x0 = x0_.data(), *y0 = y0_.data(), *z0 = z0_.data();
     const real *vx0 = vx0_.data(), *vy0 = vy0_.data(), *vz0 = vz0_.data(), *r0 = rho0n_.data();
-    const bool shift = rates.sx.size() >= m;
+    const bool doShift = rates.sx.size() >= m;
     const double limit = shiftLimit_;
 #pragma omp parallel for schedule(static) reduction(max : maxD2)
     for (std::size_t i = 0; i < m; ++i) {
@@ -80,13 +80,7 @@ void Symplectic::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate
         x[i] = x0[i] + half * (vx0[i] + ux);
         y[i] = y0[i] + half * (vy0[i] + uy);
         z[i] = z0[i] + half * (vz0[i] + uz);
-        if (shift) {
-          double d[3];
-          cappedShift(rates, i, dt, limit, d);
-          x[i] += d[0];
-          y[i] += d[1];
-          z[i] += d[2];
-        }
+        if (doShift) shift(rates, i, dt, limit, x[i], y[i], z[i]);
         vx[i] = real(ux);
         vy[i] = real(uy);
         vz[i] = real(uz);

@@ -35,7 +35,7 @@ void Verlet::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate& ev
   const std::uint8_t* type = ps.type.data();
   double *x0 = x0_.data(), *y0 = y0_.data(), *z0 = z0_.data();
   real *vxm = vxm_.data(), *vym = vym_.data(), *vzm = vzm_.data(), *rhom = rhom_.data();
-  const bool shift = rates.sx.size() >= ps.owned();
+  const bool doShift = rates.sx.size() >= ps.owned();
   const double limit = shiftLimit_;
   double maxD2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxD2)
@@ -51,13 +51,7 @@ void Verlet::step(ParticleStore& ps, Rates& rates, double dt, const Evaluate& ev
       x[i] += dt * vx[i] + hdt2 * ax[i];
       y[i] += dt * vy[i] + hdt2 * ay[i];
       z[i] += dt * vz[i] + hdt2 * az[i];
-      if (shift) {
-        double d[3];
-        cappedShift(rates, i, dt, limit, d);
-        x[i] += d[0];
-        y[i] += d[1];
-        z[i] += d[2];
-      }
+      if (doShift) shift(rates, i, dt, limit, x[i], y[i], z[i]);
       const double ux = (euler ? double(vx[i]) : double(vxm[i])) + dt2 * ax[i];
       const double uy = (euler ? double(vy[i]) : double(vym[i])) + dt2 * ay[i];
       const double uz = (euler ? double(vz[i]) : double(vzm[i])) + dt2 * az[i];
