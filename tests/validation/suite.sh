@@ -64,6 +64,17 @@ setViscosity() {
 setCylinderOnBed() {  # the cylinder standing on the bed (point1 at z = 0), the tutorial's until session 14
   sed -i 's/^\(        point1  *\)(6.6 2.5 [-0-9.]*);/\1(6.6 2.5 0);/' system/setupDict
 }
+# setPeriodicSides: the cylinder basin periodic across y (one period, 5 m, as the paper's §2.3.4
+# lateral boundaries) instead of its side walls; with the cylinder on the centre line the images
+# are those the walls make, so linear theory is the same; the walls' own effects go.
+setPeriodicSides() {
+  local f=system/setupDict
+  sed -i 's/^    min (-0.1 -0.1 -0.1);/    min (-0.1 0 -0.1);/; s/^    max (12.1  5.1  1.5);/    max (12.1 5 1.5);/' $f
+  sed -i '0,/^        open    (zMax);/s//        open    (yMin yMax zMax);/' $f
+  grep -q "max (12.1 5 1.5);" $f && grep -q "open    (yMin yMax zMax);" $f ||
+    { echo "setPeriodicSides: the basin's domain or walls were not found in $f" >&2; return 1; }
+  echo "periodic        (y);" >> constant/sphProperties
+}
 setWalls() {
   case $1 in
     paper) ;;
@@ -242,9 +253,10 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # cylinderEmpty=yes: the same basin without the cylinder (its loads objects dropped, a gauge on
   # its axis added), label -noCylinder: the wave that would reach the axis, and the run with the
   # cylinder (the same label without -noCylinder, if it exists) against it (emptyBasin.py).
-  # cylinderPrecision=double: the pair loop in double precision (label -double): in float the
-  # round-off breaks the basin's symmetry across y, and a 3D lattice instability grown from it
-  # takes the wave's height (docs/validation.md, session 26).
+  # cylinderPrecision=double: the pair loop in double precision (label -double): in the periodic
+  # flume float round-off seeds a transverse particle noise that takes the wave's height
+  # (docs/validation.md, session 26). cylinderSides=periodic: the basin periodic across y instead
+  # of its side walls (label -periodic; setPeriodicSides).
   local dx=$1 cfl=$2 c H tol label ops=() corrLabel=""
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
@@ -262,6 +274,11 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
       corrLabel=-cspm$cylinderCorrection ;;
   esac
   [ "${cylinderPrecision:-single}" = single ] || ops+=("echo 'precision $cylinderPrecision;' >> constant/sphProperties")
+  case "${cylinderSides:-walls}" in
+    walls) ;;
+    periodic) ops+=(setPeriodicSides) ;;
+    *) echo "cylinderSides: walls or periodic, not '$cylinderSides'" >&2; return 1 ;;
+  esac
   if [ "${cylinderEmpty:-}" = yes ]; then
     ops+=("perl -0pi -e 's/    cylinder[^\\n]*\\n    \\{.*?\\n    \\}\\n//s' system/setupDict"
       "perl -0pi -e 's/    (cylinder|cylinderPressure|facePressure) [^\\n]*\\n    \\{.*?\\n    \\}\\n//sg' system/controlDict"
@@ -276,6 +293,7 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [ "${cylinderWalls:-paper}" = paper ] || label=$label-$cylinderWalls
     label=$label$corrLabel
     [ "${cylinderPrecision:-single}" = single ] || label=$label-$cylinderPrecision
+    [ "${cylinderSides:-walls}" = walls ] || label=$label-periodic
     [ "${cylinderEmpty:-}" = yes ] && label=$label-noCylinder
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
@@ -415,6 +433,7 @@ studyRuns() {
   cylinderEmpty=yes cylinderCases 0.05 0.4 A
   cylinderPrecision=double cylinderCases 0.05 0.4 A
   cylinderPrecision=double cylinderEmpty=yes cylinderCases 0.05 0.4 A
+  cylinderPrecision=double cylinderSides=periodic cylinderCases 0.05 0.4 A
   cylinderHalf 0.05 0.4 paper A
   cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
   breakwaterCases 0.02
