@@ -5,19 +5,22 @@
 # at the cylinder's face (6.37 m) and axis (6.6 m) on the centre line, each as a crossing
 # (surfaceElevation) and from the column's volume (meanLevel); p and U every 5 cm up the column
 # at x = 6 m. A few minutes a run at dx 0.05 on 2 threads, against the basin's 35 minutes.
-#   [hCoef=C] [absorption=no] [models='TEXT'] [dim=2] [width=W] tests/validation/incidentFlume.sh DIR DX
+#   [hCoef=C] [absorption=no] [models='TEXT'] [dim=2] [width=W] [length=L endTime=T]
+#   tests/validation/incidentFlume.sh DIR DX
 # Prints the first harmonic of eta per period at each gauge over H/2, the mean at the axis over
 # the cylinder's window 9-13 s (emptyBasin.py), and the kinematics at x = 6 m per the volume
 # gauge's eta (incidentKinematics.py). hCoef=C: h = C dx, with ceil(2C) wall layers and a paddle
 # as thick (the kernel's support); absorption=no: the paddle's active absorption off; models:
 # entries appended to constant/sphProperties (e.g. 'shifting fickian;'); dim=2: the same case in
 # the x-z plane (2D kernel, no y), to tell what is 3D's from what is the scheme's; width: the
-# flume's width in m (default 0.4; whole spacings, at least 4).
+# flume's width in m (default 0.4; whole spacings, at least 4); length: the flume's length in m
+# (default 12; the sponge keeps its 3 m at the far end), so that a longer run (endTime, default 13 s)
+# sees no wave come back from it.
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
-[ $# -eq 2 ] || { echo "usage: [hCoef=C] [absorption=no] [models=TEXT] [dim=2] [width=W] incidentFlume.sh DIR DX" >&2; exit 1; }
+[ $# -eq 2 ] || { echo "usage: [hCoef=C] [absorption=no] [models=TEXT] [dim=2] [width=W] [length=L endTime=T] incidentFlume.sh DIR DX" >&2; exit 1; }
 dir=$1 dx=$2
-for v in dx hCoef width; do
+for v in dx hCoef width length endTime; do
   val=${!v:-}
   [ -z "$val" ] || [[ "$val" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "incidentFlume.sh: $v '$val': expected a positive number" >&2; exit 1; }
 done
@@ -37,22 +40,26 @@ sed -i 's/^    cflNumber  *0.2;/    cflNumber   0.4;/' constant/sphProperties
 # the width: whole lattice spacings, about 0.4 m (or width)
 read -r W yc <<< "$($PY -c "n = max(4, round(${width:-0.4} / $dx)); print('%.10g %.10g' % (n * $dx, n * $dx / 2))")"
 [ "${dim:-3}" = 3 ] || W=0 yc=0
+L=${length:-12} tEnd=${endTime:-13}
+read -r L1 L4 x0 <<< "$($PY -c "print('%.10g %.10g %.10g' % ($L + 0.1, $L + 0.4, $L - 3))")"
 f=system/setupDict
-sed -i "s/^dx .*/dx          $dx;/; s/(12.1 2  1.5)/(12.1 $W 1.5)/; s/(12 2 0.8)/(12 $W 0.8)/; s/(0.2 2 0.8)/(0.2 $W 0.8)/; s/(12 2 0.5)/(12 $W 0.5)/" $f
+sed -i "s/^dx .*/dx          $dx;/; s/(12.1 2  1.5)/($L1 $W 1.5)/; s/(12 2 0.8)/($L $W 0.8)/; s/(0.2 2 0.8)/(0.2 $W 0.8)/; s/(12 2 0.5)/($L $W 0.5)/" $f
+sed -i "s/^\( *x0 *\)9;/\1$x0;/" constant/waveProperties
+grep -q "x0 *$x0;" constant/waveProperties || { echo "incidentFlume.sh: the sponge's x0 entry was not found" >&2; exit 1; }
 if [ -n "${hCoef:-}" ]; then
   sed -i "s/^hCoef  *[0-9.]*;/hCoef           $hCoef;/" constant/sphProperties
   grep -q "^hCoef  *$hCoef;" constant/sphProperties || { echo "incidentFlume.sh: no hCoef entry to set" >&2; exit 1; }
   read -r N px wx dmin <<< "$($PY -c "import math; n = math.ceil(2 * $hCoef); px = 0.2 - n * $dx; print(n, '%.10g %.10g %.10g' % (px, px - 0.25, px - 0.25 - (n + 1) * $dx))")"
   sed -i "s/^\(dx .*\)/\1\nwallLayout { layers $N; }/; s/min (-0.1 0 -0.1);/min ($dmin 0 -0.4);/" $f
-  sed -i "s/max (12.1 $W 1.5);/max (12.4 $W 1.5);/; s/        min     (0 0 0);/        min     ($wx 0 0);/; s/        min     (0.05 0 0);/        min     ($px 0 0);/" $f
+  sed -i "s/max ($L1 $W 1.5);/max ($L4 $W 1.5);/; s/        min     (0 0 0);/        min     ($wx 0 0);/; s/        min     (0.05 0 0);/        min     ($px 0 0);/" $f
 fi
 [ "${dim:-3}" = 3 ] || sed -i 's/^dimension .*/dimension   2;/; s/open    (yMin yMax zMax);.*/open    (zMax);/' $f
 [ "${absorption:-yes}" = yes ] || sed -i 's/activeAbsorption yes;/activeAbsorption no; /' constant/waveProperties
-grep -q "(12 $W 0.5)" $f || { echo "incidentFlume.sh: the water box of waveBasin3D's setupDict was not found" >&2; exit 1; }
+grep -q "($L $W 0.5)" $f || { echo "incidentFlume.sh: the water box of waveBasin3D's setupDict was not found" >&2; exit 1; }
 g="(1 $yc) (2 $yc) (3 $yc) (4 $yc) (5 $yc) (6 $yc) (6.37 $yc) (6.6 $yc) (7 $yc) (8 $yc)"
 p=$($PY -c "print(' '.join('(6 $yc %g)' % (0.025 + 0.05 * k) for k in range(10)))")
 c=system/controlDict
-sed -i 's/^endTime .*/endTime 13;/; s/^writeInterval .*/writeInterval 1;/' $c
+sed -i "s/^endTime .*/endTime $tEnd;/; s/^writeInterval .*/writeInterval 1;/" $c
 sed -i '/^functions/,$d' $c
 cat >> $c <<EOF
 functions
@@ -66,19 +73,29 @@ setupCase > log.setupCase 2>&1 || { tail -5 log.setupCase; exit 1; }
 wcsphSolver > log.wcsphSolver 2>&1 || { tail -5 log.wcsphSolver; exit 1; }
 grep -A1 "^End of run" log.wcsphSolver
 checks="$root/tests/regression/checks"
-$PY - "$checks" <<'P'
+$PY - "$checks" "$tEnd" <<'P'
 import sys
 import numpy as np
 sys.path.insert(0, sys.argv[1])
 from emptyBasin import per_period
 from records import header_points, latest
-T = 1.2
+T, t1 = 1.2, float(sys.argv[2])
 for obj in ("surfaceElevation", "meanLevel"):
     path = latest(".", obj, "surfaceElevation.dat")
     e, pts = np.loadtxt(path, comments="#"), header_points(path, "Gauge")
     print("%s: first harmonic of eta per period / (H/2), periods from 5.4 s" % obj)
+    late = []
     for g, (x, _) in enumerate(pts):
-        print("  x = %-5g %s" % (x, " ".join("%.3f" % v for v in per_period(e[:, 0], e[:, 1 + g], (5.4, 13), T) / 0.03)))
+        a = per_period(e[:, 0], e[:, 1 + g], (5.4, t1), T) / 0.03
+        print("  x = %-5g %s" % (x, " ".join("%.3f" % v for v in a)))
+        late.append((x, a[7:].mean() if len(a) > 8 else None))  # periods from 13.8 s: the train's front has passed 8 m
+    if late[0][1] is not None:
+        print("  mean over the periods from 13.8 s: " + ", ".join("x = %g: %.3f" % xa for xa in late))
+        x0, a0 = late[0]
+        for x, a in late[1:]:
+            if x == 6.6:
+                L = 2 * np.pi / 3.0675  # the wavelength at d = 0.5 m, T = 1.2 s (formulas.md (a))
+                print("  loss from x = %g to %g m: %.1f %% of the height, %.2f %% per wavelength" % (x0, x, 100 * (1 - a / a0), 100 * (1 - (a / a0) ** (L / (x - x0)))))
 P
 $PY "$checks/emptyBasin.py" . --H 0.06 --window 9 13 --axis 6.6 "$yc"
 $PY "$checks/incidentKinematics.py" . --H 0.06 --gauge 5 --level meanLevel --probes probes --window 9 13
