@@ -16,9 +16,10 @@
 // (2b) only with CSPM or SPS, fluid particles: the correction matrix L_i (Eq. 4) and the
 // velocity gradient, eddy viscosity and SPS stress (Eq. 8-9), then the ghosts' stresses from
 // their owners; (3) fluid particles: continuity (Eq. 11), momentum (Eq. 12, with the tau term
-// under SPS), density diffusion. Under CSPM every grad_i W_ij of Eq. 11-12 (and of the strain
-// rate) is L_i^{-1} grad_i W_ij; density diffusion, the boundary pass and the time-step
-// reductions keep the plain gradient.
+// under SPS), density diffusion; (4) only with shifting, on the integrator's last evaluation of
+// a step, fluid particles: the shift (sph/shifting/FickianShifting.hpp). Under CSPM every grad_i W_ij of Eq.
+// 11-12 (and of the strain rate) is L_i^{-1} grad_i W_ij; density diffusion, the boundary pass and the
+// time-step reductions keep the plain gradient.
 //
 // GCC on AVX-512 prefers 256-bit vectors; BuiltSchemes.cpp, the one file that instantiates
 // this, asks for 512-bit ones (pragma at its top).
@@ -118,16 +119,23 @@ class Interactions final : public ForceModel {
         }
     }
     fluidPass(ps, cells, rates, st);
-    if (prm_.shifting && rates.wantShift) fickianShifting<Dim, T>(ps, cells, V_.data(), ker_, prm_, rates);
+    if (prm_.shifting && rates.wantShift) shiftingPass(ps, cells, rates);
     return st;
   }
 
  private:
+  // Whether particles [b, e) of a cell include a fluid one (the fluid passes skip the others).
+  static bool holdsFluid(const std::uint8_t* type, std::uint32_t b, std::uint32_t e) {
+    bool any = false;
+    for (std::uint32_t i = b; i < e; ++i) any |= type[i] == 0;
+    return any;
+  }
+
   // Stages the candidates of `cell` that may lie within 2h of one of its particles: the cell's
   // particles are within s/2 of the cell box (skin bookkeeping), so a candidate is kept when
   // it is within 2h of the box grown by s/2. Returns the padded count.
-  // Pre: for pass 2b, which reads positions, volumes, velocities (SPS), densities (Antuono) and
-  // the fluid flag only.
+  // Pre: for pass 2b and the shifting pass, which read positions, volumes, velocities (SPS),
+  // densities (Antuono) and the fluid flag only.
   template <bool FluidOnly, bool Pre = false>
   int stage(const ParticleStore& ps, const CellList& cells, std::uint32_t cell, detail::Stage<T>& s,
             const std::array<double, 3>& c) const {
@@ -608,9 +616,7 @@ class Interactions final : public ForceModel {
       for (std::size_t ci = 0; ci < occ.size(); ++ci) {
         const std::uint32_t cell = occ[ci];
         const std::uint32_t b = cells.begin(cell), e = cells.end(cell);
-        bool any = false;
-        for (std::uint32_t i = b; i < e; ++i) any |= type[i] == 0;
-        if (!any) continue;
+        if (!holdsFluid(type, b, e)) continue;
         const auto c = cells.centre(cell);
         const int n = stage<false>(ps, cells, cell, s, c);
         const T* __restrict sx = s.x.data(), * __restrict sy = s.y.data(), * __restrict sz = s.z.data();
@@ -745,6 +751,45 @@ class Interactions final : public ForceModel {
     }
     st.maxMu = std::max(st.maxMu, maxMu);
     st.maxAccel2 = std::max(st.maxAccel2, maxA2);
+  }
+
+  // Particle shifting (sph/shifting/FickianShifting.hpp): rates.sx/sy/sz = dr_i/dt for the
+  // fluid, over the neighbours as pass 2b stages them (positions and volumes).
+  void shiftingPass(const ParticleStore& ps, const CellList& cells, Rates& rates) {
+    const std::size_t np = ps.size();
+    rates.sx.assign(np, real(0));
+    rates.sy.assign(np, real(0));
+    rates.sz.assign(np, real(0));
+    const auto& occ = cells.occupiedCells();
+    const std::uint8_t* type = ps.type.data();
+    const double *px = ps.x.data(), *py = ps.y.data(), *pz = ps.z.data();
+    const real *vx = ps.vx.data(), *vy = ps.vy.data(), *vz = ps.vz.data();
+    const double coefH = prm_.shiftingCoefficient * prm_.h, surface = prm_.shiftingFreeSurface;
+    const auto ker = ker_;
+#pragma omp parallel
+    {
+      detail::Stage<T>& s = stages_[std::size_t(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 8)
+      for (std::size_t ci = 0; ci < occ.size(); ++ci) {
+        const std::uint32_t cell = occ[ci];
+        const std::uint32_t b = cells.begin(cell), e = cells.end(cell);
+        if (!holdsFluid(type, b, e)) continue;
+        const auto c = cells.centre(cell);
+        const int n = stage<false, true>(ps, cells, cell, s, c);
+        for (std::uint32_t i = b; i < e; ++i) {
+          if (type[i] != 0) continue;
+          double g[3], div;
+          concentrationGradient<Dim>(ker, T(px[i] - c[0]), T(py[i] - c[1]), T(pz[i] - c[2]), s.x.data(),
+                                     s.y.data(), s.z.data(), s.V.data(), n, g, div);
+          const double u = std::sqrt(double(vx[i]) * vx[i] + double(vy[i]) * vy[i] + double(vz[i]) * vz[i]);
+          const double k = shiftFactor(Dim, coefH, surface, div, u);
+          if (k == 0) continue;
+          rates.sx[i] = real(k * g[0]);
+          rates.sz[i] = real(k * g[2]);
+          if constexpr (Dim == 3) rates.sy[i] = real(k * g[1]);
+        }
+      }
+    }
   }
 
   PairParams prm_;

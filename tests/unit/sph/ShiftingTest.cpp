@@ -1,4 +1,5 @@
-// Fickian particle shifting (src/sph/shifting/FickianShifting.hpp): the pass against a
+// Fickian particle shifting (src/sph/shifting/FickianShifting.hpp, run by the pair loop's
+// shifting pass): the pass against a
 // brute-force sum over every pair; zero on a lattice's interior, at the free surface and at
 // rest; a particle pushed off its lattice site is moved back; and, through the scheme, steps
 // with shifting even out a disordered block that steps without it leave as it is.
@@ -7,14 +8,15 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <type_traits>
 
 #include "SchemeTestUtils.hpp"
 #include "core/Error.hpp"
+#include "sph/BuiltSchemes.hpp"
 #include "sph/CellList.hpp"
 #include "sph/ReadSchemeSettings.hpp"
 #include "sph/Scheme.hpp"
 #include "sph/kernels/WendlandC2.hpp"
-#include "sph/shifting/FickianShifting.hpp"
 
 using namespace sph;
 using sph::test::ScopedThreads;
@@ -56,16 +58,20 @@ PairParams params(int dim) {
   return p;
 }
 
-// Runs the pass on a store sorted by a cell list of 2h; V = m / rho.
+// One force evaluation of the built pair loop (Wendland C2, laminar, no diffusion) that asks for
+// the shift, on a store sorted by a cell list of 2h (the pass takes V = m / rho).
 template <int Dim, class T>
 Rates runPass(ParticleStore& ps, const PairParams& p) {
   CellList cells;
   cells.build(ps, Dim, 2 * p.h);
   cells.reorder(ps);
-  std::vector<real> V(ps.size());
-  for (std::size_t i = 0; i < ps.size(); ++i) V[i] = ps.mass[i] / ps.rho[i];
+  SchemeSettings s = test::plainSettings(Dim, dx);
+  s.precision = std::is_same_v<T, float> ? PairPrecision::single : PairPrecision::double_;
+  const auto forces = makeForceModel(s.combinationName(), p);
+  if (!forces) ADD_FAILURE() << "not built: " << s.combinationName();
   Rates r;
-  fickianShifting<Dim, T>(ps, cells, V.data(), WendlandC2<Dim, T>(p.h), p, r);
+  r.wantShift = true;
+  if (forces) forces->compute(ps, cells, r, nullptr);
   return r;
 }
 
