@@ -75,6 +75,24 @@ setPeriodicSides() {
     { echo "setPeriodicSides: the basin's domain or walls were not found in $f" >&2; return 1; }
   echo "periodic        (y);" >> constant/sphProperties
 }
+# setCylinderHCoef C: h = C dx in the cylinder basin, with walls, paddle and cylinder ceil(2C)
+# layers thick (the kernel's support) and the domain grown to hold them; the paddle's front stays
+# at x = 0.2 m and the back wall 0.05 m behind it.
+setCylinderHCoef() {
+  local f=system/setupDict n dx pmin bmin dmin g
+  dx=$(sed -n 's/^dx  *\([0-9.]*\);.*/\1/p' $f)
+  read -r n pmin bmin dmin g < <(awk -v c="$1" -v dx="$dx" 'BEGIN { n = int(2 * c); if (n < 2 * c) n++
+    p = 0.2 - n * dx; b = p - 0.05; g = (n + 1) * dx
+    printf "%d %.6g %.6g %.6g %.6g\n", n, p, b, b - g, g }')
+  sed -i "s/^hCoef  *[0-9.]*;/hCoef           $1;/" constant/sphProperties
+  sed -i "s/^depth .*/&\nwallLayout { layers $n; }/" $f
+  sed -i "s/^    min (-0.1 -0.1 -0.1);/    min ($dmin -$g -$g);/; s/^    max (12.1  5.1  1.5);/    max (12.1 $(awk -v g="$g" 'BEGIN { print 5 + g }') 1.5);/" $f
+  sed -i "s/^        min     (0 0 0);/        min     ($bmin 0 0);/; s/^        min     (0.05 0 0);/        min     ($pmin 0 0);/" $f
+  sed -i "s/^\(        point1  *\)(6.6 2.5 -0.15);/\1(6.6 2.5 -$g);/" $f
+  grep -q "^hCoef  *$1;" constant/sphProperties && grep -q "layers $n;" $f && grep -q "min ($dmin -$g -$g);" $f &&
+    grep -q "min     ($bmin 0 0);" $f && grep -q "min     ($pmin 0 0);" $f && grep -q "(6.6 2.5 -$g)" $f ||
+    { echo "setCylinderHCoef: the basin's hCoef, domain, walls, paddle or cylinder were not found" >&2; return 1; }
+}
 setWalls() {
   case $1 in
     paper) ;;
@@ -256,7 +274,10 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # cylinderPrecision=double: the pair loop in double precision (label -double): in the periodic
   # flume float round-off seeds a transverse particle noise that takes the wave's height
   # (docs/validation.md, session 26). cylinderSides=periodic: the basin periodic across y instead
-  # of its side walls (label -periodic; setPeriodicSides).
+  # of its side walls (label -periodic; setPeriodicSides). cylinderHCoef=C: h = C dx instead of the
+  # tutorial's 1.5 dx, with walls as thick as the support (label -hC; setCylinderHCoef): in the 2D
+  # flume the wave's loss per wavelength depends on h/dx far more than on dx (docs/validation.md,
+  # session 27).
   local dx=$1 cfl=$2 c H tol label ops=() corrLabel=""
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
@@ -274,6 +295,10 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
       corrLabel=-cspm$cylinderCorrection ;;
   esac
   [ "${cylinderPrecision:-single}" = single ] || ops+=("echo 'precision $cylinderPrecision;' >> constant/sphProperties")
+  if [ -n "${cylinderHCoef:-}" ]; then
+    [[ "$cylinderHCoef" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderHCoef: a positive number, not '$cylinderHCoef'" >&2; return 1; }
+    ops+=("setCylinderHCoef $cylinderHCoef")
+  fi
   case "${cylinderSides:-walls}" in
     walls) ;;
     periodic) ops+=(setPeriodicSides) ;;
@@ -294,6 +319,7 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     label=$label$corrLabel
     [ "${cylinderPrecision:-single}" = single ] || label=$label-$cylinderPrecision
     [ "${cylinderSides:-walls}" = walls ] || label=$label-periodic
+    [ -z "${cylinderHCoef:-}" ] || label=$label-h$cylinderHCoef
     [ "${cylinderEmpty:-}" = yes ] && label=$label-noCylinder
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
@@ -434,6 +460,7 @@ studyRuns() {
   cylinderPrecision=double cylinderCases 0.05 0.4 A
   cylinderPrecision=double cylinderEmpty=yes cylinderCases 0.05 0.4 A
   cylinderPrecision=double cylinderSides=periodic cylinderCases 0.05 0.4 A
+  cylinderHCoef=2.5 cylinderCases 0.05 0.4 A
   cylinderHalf 0.05 0.4 paper A
   cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
   breakwaterCases 0.02
