@@ -17,9 +17,9 @@
 // velocity gradient, eddy viscosity and SPS stress (Eq. 8-9), then the ghosts' stresses from
 // their owners; (3) fluid particles: continuity (Eq. 11), momentum (Eq. 12, with the tau term
 // under SPS), density diffusion; (4) only with shifting, on the integrator's last evaluation of
-// a step, fluid particles: the shift (sph/shifting/FickianShifting.hpp). Under CSPM every grad_i W_ij of Eq.
-// 11-12 (and of the strain rate) is L_i^{-1} grad_i W_ij; density diffusion, the boundary pass and the
-// time-step reductions keep the plain gradient.
+// a step, fluid particles: the shift (sph/shifting/FickianShifting.hpp). Under CSPM every
+// grad_i W_ij of Eq. 11-12 (and of the strain rate) is L_i^{-1} grad_i W_ij; density diffusion,
+// the boundary pass and the time-step reductions keep the plain gradient.
 //
 // GCC on AVX-512 prefers 256-bit vectors; BuiltSchemes.cpp, the one file that instantiates
 // this, asks for 512-bit ones (pragma at its top).

@@ -1,8 +1,8 @@
 // Fickian particle shifting (src/sph/shifting/FickianShifting.hpp, run by the pair loop's
-// shifting pass): the pass against a
-// brute-force sum over every pair; zero on a lattice's interior, at the free surface and at
-// rest; a particle pushed off its lattice site is moved back; and, through the scheme, steps
-// with shifting even out a disordered block that steps without it leave as it is.
+// shifting pass): the pass against a brute-force sum over every pair; zero on a lattice's
+// interior, at the free surface and at rest; a particle pushed off its lattice site is moved
+// back; and, through the scheme, steps with shifting even out a disordered block that steps
+// without it leave as it is.
 #include <gtest/gtest.h>
 
 #include <algorithm>
