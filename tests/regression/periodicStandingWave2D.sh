@@ -13,6 +13,7 @@ freshCase periodicStandingWave2D standingWave2D
 ./Allrun > /dev/null || fail "Allrun failed: $(tail -5 log.wcsphSolver)"
 grep -q "particles dropped: on another across a periodic face" log.setupCase ||
   fail "setupCase did not drop the duplicate column of the staggered layer"
+grep -q "^  periodic in x: period " log.wcsphSolver || fail "the solver's log does not say the case is periodic in x"
 $PY "$checks/standingWave.py" . || fail "the standing wave is off theory"
 
 freshCase periodicStandingWave2D-mpi standingWave2D

@@ -273,6 +273,11 @@ int runSolver(const ArgList& args, const Communicator& comm) {
     std::cout << tankMotion->describe() << "\n";
   }
   printScheme(s, comm.sum(ps.size()), comm.sum(ps.count(ParticleType::fluid)), comm);
+  for (int d = 0; d < 3; ++d)
+    if (periodic.on[std::size_t(d)])
+      std::cout << "  periodic in "
+                << "xyz"[d] << ": period " << periodic.upper[d] - periodic.lower[d] << " m ("
+                << periodic.lower[d] << " to " << periodic.upper[d] << ")\n";
   scheme->initialise(ps);
 
   FunctionObjectContext ctx{cd.root(), start.name, s.rho0, s.c0, s.gamma, s.h(), s.dimension, s.nu0};
