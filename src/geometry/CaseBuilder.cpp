@@ -215,10 +215,15 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
   }
 
   // Fluid too close to a boundary particle (a box side that is not a whole number of dx, a
-  // curved wall) is dropped: closer than minWallDistance·dx (default 0.75; on the lattice the
-  // nearest wall particle is dx away).
-  const double minWall = setup.getScalarOr("minWallDistance", 0.75);
+  // curved wall) is dropped: closer than minWallDistance·dx. By default h/2, where the Wendland
+  // C2 pair force peaks (nearer, it weakens as the pair closes), but below dx (the lattice's own
+  // spacing from a wall): 0.75 at h = 1.5 dx, 0.95 from 1.9 dx. At h = 2.5 dx fluid laid
+  // 0.75-0.95 dx from a cylinder's particles let still water into it (docs/geometry.md).
+  const double hCoef = sphProperties.getScalarOr("hCoef", 1.5);
+  if (!(hCoef > 0)) sphProperties.error("hCoef", "expected a positive multiple of dx (h = hCoef·dx)");
+  const double minWall = setup.getScalarOr("minWallDistance", std::min(0.5 * hCoef, 0.95));
   if (!(minWall >= 0 && minWall < 1)) setup.error("minWallDistance", "expected a fraction of dx in [0, 1)");
+  r.minWallDistance = minWall;
   const auto isFluid = [&](const PointSet::Item& it) {
     return entries[static_cast<std::size_t>(it.entry)].type == ParticleType::fluid;
   };
@@ -260,7 +265,7 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
   r.Hmax = tops.maxColumnHeight();
   const SoundSpeed snd = SoundSpeed::read(sphProperties, phys, r.Hmax);
   r.c0 = snd.c0;
-  r.h = sphProperties.getScalarOr("hCoef", 1.5) * dx;
+  r.h = hCoef * dx;
   TaitParameters tait{phys.rho0, snd.c0, snd.gamma, phys.g.norm()};
 
   ParticleStore& ps = r.particles;

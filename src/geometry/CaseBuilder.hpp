@@ -24,6 +24,7 @@ struct CaseBuildResult {
   Vec3 domainMin, domainMax;
   double c0 = 0, Hmax = 0, h = 0;
   std::size_t droppedNearWalls = 0;   // fluid points closer than minWallDistance·dx to a wall
+  double minWallDistance = 0;         // in dx, as set or by default
   std::size_t droppedPeriodic = 0;    // points on another once wrapped into the period
   std::vector<std::string> warnings;  // what setupCase prints before the summary
 };

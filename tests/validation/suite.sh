@@ -93,6 +93,17 @@ setCylinderHCoef() {
     grep -q "min     ($bmin 0 0);" $f && grep -q "min     ($pmin 0 0);" $f && grep -q "(6.6 2.5 -$g)" $f ||
     { echo "setCylinderHCoef: the basin's hCoef, domain, walls, paddle or cylinder were not found" >&2; return 1; }
 }
+# setMinWallDistance M: fluid kept M dx from every boundary particle (setupDict, docs/geometry.md)
+setMinWallDistance() {
+  sed -i "s/^depth .*/&\nminWallDistance $1;/" system/setupDict
+  grep -q "^minWallDistance $1;" system/setupDict || { echo "setMinWallDistance: no depth entry in system/setupDict" >&2; return 1; }
+}
+# setDelta D: the density diffusion's coefficient (the tutorial's type kept)
+setDelta() {
+  sed -i "/^densityDiffusion/,/^}/s/^\(    delta  *\)[0-9.]*;/\1$1;/" constant/sphProperties
+  sed -n '/^densityDiffusion/,/^}/p' constant/sphProperties | grep -q "^    delta  *$1;" ||
+    { echo "setDelta: no delta in constant/sphProperties' densityDiffusion" >&2; return 1; }
+}
 setWalls() {
   case $1 in
     paper) ;;
@@ -277,7 +288,9 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # of its side walls (label -periodic; setPeriodicSides). cylinderHCoef=C: h = C dx instead of the
   # tutorial's 1.5 dx, with walls as thick as the support (label -hC; setCylinderHCoef): in the 2D
   # flume the wave's loss per wavelength depends on h/dx far more than on dx (docs/validation.md,
-  # session 27).
+  # session 27). cylinderMinWall=M: setupDict's minWallDistance M (label -mwM): at h = 2.5 dx the
+  # fluid laid 0.75-0.95 dx from the cylinder's particles lets fluid into it (session 29).
+  # cylinderDelta=D: the Fourtakas coefficient D instead of 0.1 (label -deltaD; session 28).
   local dx=$1 cfl=$2 c H tol label ops=() corrLabel=""
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
@@ -298,6 +311,14 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   if [ -n "${cylinderHCoef:-}" ]; then
     [[ "$cylinderHCoef" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderHCoef: a positive number, not '$cylinderHCoef'" >&2; return 1; }
     ops+=("setCylinderHCoef $cylinderHCoef")
+  fi
+  if [ -n "${cylinderMinWall:-}" ]; then
+    [[ "$cylinderMinWall" =~ ^0?\.[0-9]+$ ]] || { echo "cylinderMinWall: a fraction of dx, not '$cylinderMinWall'" >&2; return 1; }
+    ops+=("setMinWallDistance $cylinderMinWall")
+  fi
+  if [ -n "${cylinderDelta:-}" ]; then
+    [[ "$cylinderDelta" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderDelta: a positive number, not '$cylinderDelta'" >&2; return 1; }
+    ops+=("setDelta $cylinderDelta")
   fi
   case "${cylinderSides:-walls}" in
     walls) ;;
@@ -320,6 +341,8 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [ "${cylinderPrecision:-single}" = single ] || label=$label-$cylinderPrecision
     [ "${cylinderSides:-walls}" = walls ] || label=$label-periodic
     [ -z "${cylinderHCoef:-}" ] || label=$label-h$cylinderHCoef
+    [ -z "${cylinderMinWall:-}" ] || label=$label-mw$cylinderMinWall
+    [ -z "${cylinderDelta:-}" ] || label=$label-delta$cylinderDelta
     [ "${cylinderEmpty:-}" = yes ] && label=$label-noCylinder
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
@@ -461,6 +484,7 @@ studyRuns() {
   cylinderPrecision=double cylinderEmpty=yes cylinderCases 0.05 0.4 A
   cylinderPrecision=double cylinderSides=periodic cylinderCases 0.05 0.4 A
   cylinderHCoef=2.5 cylinderCases 0.05 0.4 A
+  cylinderHCoef=2.5 cylinderMinWall=0.95 cylinderDelta=0.02 cylinderCases 0.05 0.4 A
   cylinderHalf 0.05 0.4 paper A
   cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
   breakwaterCases 0.02

@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
                 << std::setw(12) << g.count << " particles\n";
     if (r.droppedNearWalls)
       std::cout << "  " << r.droppedNearWalls
-                << " fluid particles dropped: closer than minWallDistance·dx to a boundary particle\n";
+                << " fluid particles dropped: closer than minWallDistance·dx = " << r.minWallDistance
+                << " dx to a boundary particle\n";
     if (r.droppedPeriodic)
       std::cout << "  " << r.droppedPeriodic << " particles dropped: on another across a periodic face\n";
     std::cout << "  total " << ps.size() << " particles (fluid " << ps.count(ParticleType::fluid) << ", wall "
