@@ -5,6 +5,8 @@
 #include <limits>
 #include <memory>
 #include <set>
+#include <unordered_map>
+#include <utility>
 
 #include "boundary/Periodicity.hpp"
 #include "geometry/Hydrostatics.hpp"
@@ -43,7 +45,63 @@ struct EntryState {
   bool solid = false;          // boundary layers inside the shape: fluid is never inside it
   bool containerWall = false;  // a wall with fluid inside it: layers outside its faces
   bool box = false;
+  int fluidLayers = 0;  // a solid body: fluid laid on its offset surfaces (fitFluidLayers)
 };
+
+// The lattice fluid within `layers` dx of a curved solid body is replaced by layers at (k + 1/2)
+// dx outside its surface (Shape::fluidLayerPoints: rings about a cylinder, else covers): the
+// lattice cut by a curved face leaves the fluid 0.75-1.5 dx from the body's outer layer, and in
+// still water that ragged gap drives a flow up the face (about 0.1 m/s beside verticalCylinder3D's
+// pile, docs/validation.md, session 29). A cover point is kept where it replaces fluid: a
+// removed lattice point lies within dx, the point is within the height range of the removed
+// points within 2 dx across (so the free surface and the bed stay where they were), inside no solid
+// body and no boundary particle is closer than dx/2; it takes that lattice point's group.
+std::size_t fitFluidLayers(PointSet& set, const std::vector<EntryState>& entries, const EntryState& body,
+                           double dx) {
+  const auto isFluid = [&](const PointSet::Item& it) {
+    return entries[static_cast<std::size_t>(it.entry)].type == ParticleType::fluid;
+  };
+  const FittedPoints cover = body.shape->fluidLayerPoints(body.fluidLayers);
+  if (cover.points.empty()) return 0;
+  // The removed lattice points, and the height range of each dx-wide column of them.
+  PointSet removed(dx);
+  std::unordered_map<long long, std::pair<double, double>> column;
+  const auto cell = [&](double v) { return static_cast<long long>(std::floor(v / dx)); };
+  const auto key = [](long long i, long long j) { return i * 1000003LL + j; };
+  for (auto& it : set.items)
+    if (it.alive && isFluid(it) && body.shape->fluidLayerDistance(it.p) < body.fluidLayers * dx) {
+      it.alive = false;
+      removed.add(it.p, it.entry, it.group, it.volume);
+      auto [c, fresh] = column.try_emplace(key(cell(it.p.x()), cell(it.p.y())), it.p.z(), it.p.z());
+      if (!fresh)
+        c->second.first = std::min(c->second.first, it.p.z()),
+        c->second.second = std::max(c->second.second, it.p.z());
+    }
+  std::size_t added = 0;
+  for (std::size_t idx = 0; idx < cover.points.size(); ++idx) {
+    const Vec3& p = cover.points[idx];
+    const PointSet::Item* nearest = nullptr;
+    double best = dx;
+    removed.forEachNear(p, dx, [&](const PointSet::Item& q) {
+      if (const double d = (q.p - p).norm(); d < best) best = d, nearest = &q;
+    });
+    if (!nearest) continue;
+    double zLo = std::numeric_limits<double>::infinity(), zHi = -zLo;  // over the columns within 2 dx
+    for (long long i = cell(p.x()) - 2; i <= cell(p.x()) + 2; ++i)
+      for (long long j = cell(p.y()) - 2; j <= cell(p.y()) + 2; ++j)
+        if (auto c = column.find(key(i, j)); c != column.end())
+          zLo = std::min(zLo, c->second.first), zHi = std::max(zHi, c->second.second);
+    const double tol = 1e-9 * dx;
+    if (p.z() < zLo - tol || p.z() > zHi + tol) continue;
+    bool blocked =
+        set.hasNear(p, 0.5 * dx * (1 - 1e-9), [&](const PointSet::Item& it) { return !isFluid(it); });
+    for (const auto& o : entries) blocked = blocked || (o.solid && o.shape->inside(p));
+    if (blocked) continue;
+    set.add(p, nearest->entry, nearest->group, cover.volume[idx]);
+    ++added;
+  }
+  return added;
+}
 
 std::filesystem::path caseDirOf(const Dictionary& setup) {
   const std::filesystem::path f = setup.file();
@@ -118,6 +176,13 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
              : s.role == "paddle" ? ParticleType::paddle
                                   : ParticleType::structure;
     if (s.role == "fluid" && d.found("level")) s.level = d.getScalar("level");
+    if (d.found("fluidLayers")) {
+      if (!s.solid)
+        d.error("fluidLayers",
+                "fluid layers follow a solid body (a structure, a paddle, or a wall with wallSide inside)");
+      s.fluidLayers = static_cast<int>(d.getLabel("fluidLayers"));
+      if (s.fluidLayers < 0 || s.fluidLayers > 6) d.error("fluidLayers", "expected 0 to 6 layers");
+    }
     entries.push_back(std::move(s));
   }
   for (std::size_t e = 0; e < names.size(); ++e) {
@@ -212,6 +277,15 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
     for (int k = 0; k < nPlates; ++k) groupEntry.push_back(entry);
     for (std::size_t i = 0; i < pts.size(); ++i)
       set.add(pts[i], entry, firstGroup + plate[i], volume[i], skin);
+  }
+
+  for (const auto& s : entries) {
+    if (s.fluidLayers == 0) continue;
+    if (s.box)
+      r.warnings.push_back("geometry entry '" + s.name +
+                           "': fluidLayers has no effect on a box (the fluid's lattice follows its faces)");
+    else
+      r.fluidLayered.push_back({s.name, s.fluidLayers, fitFluidLayers(set, entries, s, dx)});
   }
 
   // Fluid too close to a boundary particle (a box side that is not a whole number of dx, a

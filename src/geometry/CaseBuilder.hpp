@@ -23,10 +23,16 @@ struct CaseBuildResult {
   std::vector<GroupSummary> groups;
   Vec3 domainMin, domainMax;
   double c0 = 0, Hmax = 0, h = 0;
-  std::size_t droppedNearWalls = 0;   // fluid points closer than minWallDistance·dx to a wall
-  double minWallDistance = 0;         // in dx, as set or by default
-  std::size_t droppedPeriodic = 0;    // points on another once wrapped into the period
-  std::vector<std::string> warnings;  // what setupCase prints before the summary
+  std::size_t droppedNearWalls = 0;  // fluid points closer than minWallDistance·dx to a wall
+  double minWallDistance = 0;        // in dx, as set or by default
+  struct FluidLayers {
+    std::string entry;
+    int layers;
+    std::size_t particles;
+  };
+  std::vector<FluidLayers> fluidLayered;  // the solid bodies with fluid fitted to them
+  std::size_t droppedPeriodic = 0;        // points on another once wrapped into the period
+  std::vector<std::string> warnings;      // what setupCase prints before the summary
 };
 
 // The domain box: setupDict's `domain { min; max; }`, else the bounding box of the particles

@@ -302,9 +302,17 @@ void ImplicitShape::setCount(Cover& c, std::size_t target, double d) const {
   }
 }
 
-std::vector<Vec3> ImplicitShape::offsetLayers(double side) const {
+FittedPoints ImplicitShape::fluidLayerPoints(int layers) const {
+  WallLayout w = ctx_.wallLayout;  // the layers' stagger, at the lattice's spacing dx
+  w.layers = layers, w.layerSpacing = 1.0;
+  FittedPoints f;
+  f.points = offsetLayers(+1, w);
+  f.volume.assign(f.points.size(), 1.0);
+  return f;
+}
+
+std::vector<Vec3> ImplicitShape::offsetLayers(double side, const WallLayout& w) const {
   const double dx = ctx_.dx, cell = std::pow(dx, ctx_.dimension);
-  const WallLayout& w = ctx_.wallLayout;
   std::vector<Vec3> pts;
   for (int k = 0; k < w.layers; ++k) {
     const double d = side * (0.5 + k * w.layerSpacing) * dx;  // this layer's signed distance

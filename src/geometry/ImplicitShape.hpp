@@ -39,8 +39,11 @@ class ImplicitShape : public Shape {
 
   bool inside(const Vec3& p) const override;
   FittedPoints fluidPoints(const FluidFit& fit) const override;
-  std::vector<Vec3> containerWallPoints() const override { return offsetLayers(+1); }
-  std::vector<Vec3> solidBodyPoints() const override { return offsetLayers(-1); }
+  std::vector<Vec3> containerWallPoints() const override { return offsetLayers(+1, ctx_.wallLayout); }
+  std::vector<Vec3> solidBodyPoints() const override { return offsetLayers(-1, ctx_.wallLayout); }
+  // The covers of the offset surfaces (one particle per dx^dim of their area).
+  FittedPoints fluidLayerPoints(int layers) const override;
+  double fluidLayerDistance(const Vec3& p) const override { return signedDistance(p); }
   double boundaryVolumeFactor() const override { return ctx_.wallLayout.layerSpacing; }
   std::pair<Vec3, Vec3> bounds() const override { return {lo_, hi_}; }
   // The nearest surface point: p - phi(p) grad phi(p).
@@ -60,7 +63,7 @@ class ImplicitShape : public Shape {
     std::vector<Vec3> p, normal;
     std::vector<char> frozen;
   };
-  std::vector<Vec3> offsetLayers(double side) const;
+  std::vector<Vec3> offsetLayers(double side, const WallLayout& w) const;
   // Onto the offset surface at signed distance d; `normal` gets the unit gradient there.
   bool project(Vec3& p, double d, Vec3* normal = nullptr) const;
   double coverSpacing() const;  // of the hexagonal cover of one particle per dx² (dx in 2D)

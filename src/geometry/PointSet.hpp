@@ -44,6 +44,13 @@ class PointSet {
     forNear(p, [&](Item& it) { found = found || (sel(it) && (it.p - p).norm() < r); });
     return found;
   }
+  // Calls f on every live point closer than r (<= dx) to p.
+  template <class F>
+  void forEachNear(const Vec3& p, double r, const F& f) {
+    forNear(p, [&](Item& it) {
+      if ((it.p - p).norm() < r) f(it);
+    });
+  }
   // Kills the points that `victim` selects lying closer than r (<= dx) to a point `near`
   // selects; returns how many.
   template <class Victim, class Near>

@@ -42,6 +42,12 @@ class Shape {
   virtual std::vector<Vec3> containerWallPoints() const = 0;
   // A solid body with fluid outside (a structure): layers inside its surface.
   virtual std::vector<Vec3> solidBodyPoints() const = 0;
+  // Fluid fitted to a solid body: `layers` layers at (k + 1/2) dx outside its surface, as its
+  // own layers lie inside, with their cells (in dx^dim); and the distance from the surface that
+  // says which lattice fluid they replace (those closer than layers·dx). Empty for shapes whose
+  // faces the lattice already follows (a box).
+  virtual FittedPoints fluidLayerPoints(int /*layers*/) const { return {}; }
+  virtual double fluidLayerDistance(const Vec3& /*p*/) const { return 0; }
   // Volume of one boundary particle in units of dx^dim: the layers' normal spacing (in dx),
   // so that layers closer than dx carry proportionally less mass (V = m / rho stays the
   // volume each particle stands for).

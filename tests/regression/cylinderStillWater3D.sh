@@ -1,59 +1,77 @@
 #!/bin/bash
-# Still water round verticalCylinder3D's pile at h = 2.5 dx (a/h = 1.84): the tutorial's scheme and
-# cylinder (through the bed, 5 layers as the support needs) in a 1.2 m x 1.2 m tank with no paddle,
-# dx 0.05, 1 s. With fluid laid down to 0.75 dx from the cylinder's particles (the default before
-# session 29) still water entered the cylinder within 1 s in a 2 m tank (1 to 11 particles inside
-# r < a, docs/validation.md); setupCase's default minWallDistance is now h/2 up to 0.95 dx. The
-# check: no fluid particle inside the cylinder's surface in any time folder, and none lost.
-# `minWall=0.75` runs it with the old distance. The speeds are printed, not bounded: the lattice
-# cut by the curved face drives a flow up along it (about 0.1 m/s, session 29, docs/validation.md).
+# Still water round verticalCylinder3D's pile (the tutorial's scheme and cylinder, through the
+# bed) in a 1.2 m x 1.2 m tank with no paddle, dx 0.05, 1 s. Two runs (docs/validation.md, session 29):
+# - h = 2.5 dx (a/h = 1.84, 5 layers as the support needs): with fluid laid down to 0.75 dx from
+#   the cylinder's particles (the default before session 29) still water entered the cylinder
+#   (1 to 5 particles inside r < a by 1 s); setupCase's default minWallDistance is now h/2 up to
+#   0.95 dx. Check: no fluid inside r < a in any time folder, none lost. (`minWall=0.75`: the old
+#   distance.)
+# - h = 1.5 dx (the tutorial's) with `fluidLayers 3;` on the cylinder: the lattice cut by the
+#   curved face drives the water beside it up the face (mean vertical speed within 0.07 m of it
+#   0.10-0.13 m/s in a 2 m tank, 1-2 s); rings of fluid about it do not (-0.02 ... 0.00 m/s).
+#   Check: that mean below 0.03 m/s in magnitude at 0.5 and 1 s, no fluid inside r < a.
+#   (`layers=0`: the lattice, which fails it.)
 . "$(dirname "$0")/common.sh.inc"
-freshCase cylinderStillWater3D verticalCylinder3D
-rm constant/waveProperties
-sed -i 's/^hCoef .*/hCoef           2.5;/; s/^\(    cflNumber  *\)[0-9.]*;/\10.4;/' constant/sphProperties
-cat > system/setupDict <<EOF
+run() {  # NAME HCOEF WALLLAYERS FLUIDLAYERS
+  freshCase "cylinderStillWater3D/$1" verticalCylinder3D
+  rm constant/waveProperties
+  sed -i "s/^hCoef .*/hCoef           $2;/; s/^\(    cflNumber  *\)[0-9.]*;/\10.4;/" constant/sphProperties
+  cat > system/setupDict <<EOF
 FoamFile { version 2.0; format ascii; class dictionary; location "system"; object setupDict; }
 dimension   3;
 dx          0.05;
 depth       0.5;
-wallLayout { layers 5; }
+wallLayout { layers $3; }
 ${minWall:+minWallDistance $minWall;}
 domain { min (5.7 1.6 -0.3); max (7.5 3.4 1.2); }
 geometry
 {
     tank     { type box; role wall; min (6.0 1.9 0); max (7.2 3.1 0.8); open (zMax); }
-    cylinder { type cylinder; role structure; point1 (6.6 2.5 -0.3); point2 (6.6 2.5 0.8); radius 0.23; }
+    cylinder { type cylinder; role structure; point1 (6.6 2.5 -0.3); point2 (6.6 2.5 0.8); radius 0.23;
+               fluidLayers $4; }
     water    { type box; role fluid; min (6.0 1.9 0); max (7.2 3.1 \$depth); }
 }
 EOF
-cat > system/controlDict <<EOF
+  cat > system/controlDict <<EOF
 FoamFile { version 2.0; format ascii; class dictionary; location "system"; object controlDict; }
 application wcsphSolver;
 startFrom latestTime; startTime 0; stopAt endTime; endTime 1;
 deltaT 1e-4; maxDeltaT 1e-3;
 writeControl adjustableRunTime; writeInterval 0.25;
 EOF
-setupCase > log.setupCase || fail "setupCase: $(tail -3 log.setupCase)"
-grep -q "h = 0.125 m" log.setupCase || fail "the case is not at h = 2.5 dx: $(head -1 log.setupCase)"
-wcsphSolver > log.wcsphSolver 2>&1 || fail "solver: $(tail -3 log.wcsphSolver)"
-$PY - . <<'P' || fail "fluid inside the cylinder, or lost"
+  setupCase > log.setupCase || fail "$1: setupCase: $(tail -3 log.setupCase)"
+  grep -q "h = $(awk -v c="$2" 'BEGIN { print c * 0.05 }') m" log.setupCase ||
+    fail "$1: the case is not at h = $2 dx: $(head -1 log.setupCase)"
+  wcsphSolver > log.wcsphSolver 2>&1 || fail "$1: solver: $(tail -3 log.wcsphSolver)"
+}
+check() {  # NAME FACEBOUND (m/s; empty: not bounded)
+  $PY - . "$2" <<'P' || fail "$1: fluid inside the cylinder, lost, or flowing up its face"
 import os, sys
 import numpy as np
 sys.path.insert(0, os.environ["SPH_SOURCE_DIR"] + "/tests/regression/checks")
 import particles
-a = 0.23
+a, bound = 0.23, (float(sys.argv[2]) if sys.argv[2] else None)
 n0, ok = None, True
 for t in particles.times(sys.argv[1]):
     d = particles.read(sys.argv[1], t)
     fl = d["type"] == 0
-    p = d["position"][fl]
+    p, v = d["position"][fl], d["velocity"][fl]
     r = np.hypot(p[:, 0] - 6.6, p[:, 1] - 2.5)
-    inside, speed = int((r < a).sum()), float(np.linalg.norm(d["velocity"][fl], axis=1).max())
+    face = r < a + 0.07
+    inside, up = int((r < a).sum()), float(v[face, 2].mean())
     n0 = fl.sum() if n0 is None else n0
-    print("  t = %-5s fluid %d, inside r < a: %d (nearest to the axis %.3f m), max speed %.4f m/s"
-          % (t, fl.sum(), inside, r.min(), speed))
+    print("  t = %-5s fluid %d, inside r < a: %d (nearest to the axis %.3f m), within 0.07 m of the face:"
+          " mean v_z %+.4f m/s, max speed %.4f m/s" % (t, fl.sum(), inside, r.min(), up,
+                                                      float(np.linalg.norm(v[face], axis=1).max())))
     ok &= inside == 0 and fl.sum() == n0
-print("cylinderStillWater3D: bound 0 inside r < a, no fluid lost")
+    if bound is not None and float(t) in (0.5, 1.0):
+        ok &= abs(up) <= bound
+print("  bound: 0 inside r < a, no fluid lost%s" % ("" if bound is None else ", |mean v_z| at the face <= %g m/s" % bound))
 sys.exit(0 if ok else 1)
 P
+}
+run h2.5 2.5 5 0
+check h2.5 ""
+run h1.5-fluidLayers 1.5 3 "${layers:-3}"
+check h1.5-fluidLayers 0.03
 echo "cylinderStillWater3D: OK"

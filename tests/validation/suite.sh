@@ -98,6 +98,11 @@ setMinWallDistance() {
   sed -i "s/^depth .*/&\nminWallDistance $1;/" system/setupDict
   grep -q "^minWallDistance $1;" system/setupDict || { echo "setMinWallDistance: no depth entry in system/setupDict" >&2; return 1; }
 }
+# setCylinderFluidLayers N: the fluid within N dx of the cylinder in rings about it (docs/geometry.md)
+setCylinderFluidLayers() {
+  sed -i "s/^\(        radius  0.23;\)/\1\n        fluidLayers $1;/" system/setupDict
+  grep -q "^        fluidLayers $1;" system/setupDict || { echo "setCylinderFluidLayers: no cylinder radius in system/setupDict" >&2; return 1; }
+}
 # setDelta D: the density diffusion's coefficient (the tutorial's type kept)
 setDelta() {
   sed -i "/^densityDiffusion/,/^}/s/^\(    delta  *\)[0-9.]*;/\1$1;/" constant/sphProperties
@@ -291,6 +296,8 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # session 27). cylinderMinWall=M: setupDict's minWallDistance M (label -mwM): at h = 2.5 dx the
   # fluid laid 0.75-0.95 dx from the cylinder's particles lets fluid into it (session 29).
   # cylinderDelta=D: the Fourtakas coefficient D instead of 0.1 (label -deltaD; session 28).
+  # cylinderFluidLayers=N: the fluid within N dx of the cylinder laid in rings about it
+  # (setupDict's fluidLayers, docs/geometry.md), not the lattice cut by its face (label -fluidLayersN).
   local dx=$1 cfl=$2 c H tol label ops=() corrLabel=""
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
@@ -320,6 +327,10 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [[ "$cylinderDelta" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderDelta: a positive number, not '$cylinderDelta'" >&2; return 1; }
     ops+=("setDelta $cylinderDelta")
   fi
+  if [ -n "${cylinderFluidLayers:-}" ]; then
+    [[ "$cylinderFluidLayers" =~ ^[1-6]$ ]] || { echo "cylinderFluidLayers: 1 to 6, not '$cylinderFluidLayers'" >&2; return 1; }
+    ops+=("setCylinderFluidLayers $cylinderFluidLayers")
+  fi
   case "${cylinderSides:-walls}" in
     walls) ;;
     periodic) ops+=(setPeriodicSides) ;;
@@ -343,6 +354,7 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [ -z "${cylinderHCoef:-}" ] || label=$label-h$cylinderHCoef
     [ -z "${cylinderMinWall:-}" ] || label=$label-mw$cylinderMinWall
     [ -z "${cylinderDelta:-}" ] || label=$label-delta$cylinderDelta
+    [ -z "${cylinderFluidLayers:-}" ] || label=$label-fluidLayers$cylinderFluidLayers
     [ "${cylinderEmpty:-}" = yes ] && label=$label-noCylinder
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
@@ -485,6 +497,7 @@ studyRuns() {
   cylinderPrecision=double cylinderSides=periodic cylinderCases 0.05 0.4 A
   cylinderHCoef=2.5 cylinderCases 0.05 0.4 A
   cylinderHCoef=2.5 cylinderMinWall=0.95 cylinderDelta=0.02 cylinderCases 0.05 0.4 A
+  cylinderFluidLayers=3 cylinderCases 0.05 0.4 A
   cylinderHalf 0.05 0.4 paper A
   cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
   breakwaterCases 0.02

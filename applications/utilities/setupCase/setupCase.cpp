@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
     for (const auto& g : r.groups)
       std::cout << "  " << std::left << std::setw(20) << g.name << std::setw(10) << g.role << std::right
                 << std::setw(12) << g.count << " particles\n";
+    for (const auto& f : r.fluidLayered)
+      std::cout << "  " << f.particles << " fluid particles in " << f.layers << " layers fitted to '"
+                << f.entry << "'\n";
     if (r.droppedNearWalls)
       std::cout << "  " << r.droppedNearWalls
                 << " fluid particles dropped: closer than minWallDistance·dx = " << r.minWallDistance

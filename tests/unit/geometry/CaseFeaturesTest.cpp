@@ -203,3 +203,35 @@ TEST(CaseFeatures, WallVectorsReachTheSurfaceAndMirrorIntoTheWater) {
   EXPECT_GT(corners, 0u);
   EXPECT_LT(none, 800u);
 }
+
+TEST(CaseFeatures, FluidLayersFollowACurvedBody) {
+  // `fluidLayers 3;` on the pile: the fluid within 3 dx of its face lies on the offset surfaces
+  // (k + 1/2) dx out, the rest on the lattice; the water keeps its volume, level and group.
+  // Without it the nearest fluid lies anywhere from 0.75 to 1.5 dx from the pile's outer layer.
+  std::string setup = pileInTank;
+  setup.replace(setup.find("radius 0.1; }"), 13, "radius 0.1; fluidLayers 3; }");
+  auto r = buildFrom(setup);
+  const ParticleStore& ps = r.particles;
+  ASSERT_EQ(r.fluidLayered.size(), 1u);
+  EXPECT_EQ(r.fluidLayered[0].entry, "pile");
+  EXPECT_GT(r.fluidLayered[0].particles, 2000u);  // about 3 x 2 pi 0.13 / 0.02 x 17 rows = 2 100
+  const double dx = 0.02;
+  std::size_t fluid = 0, offLayer = 0;
+  double volume = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.type[i] != 0) continue;
+    ++fluid;
+    volume += ps.mass[i] / 1000;
+    ASSERT_LT(ps.z[i], 0.34);
+    ASSERT_EQ(r.groups[ps.group[i]].name, "water");
+    const double phi = std::hypot(ps.x[i] - 0.5, ps.y[i] - 0.3) - 0.1;  // the face's distance
+    if (phi < 3 * dx) {
+      const double k = phi / dx - 0.5;
+      if (std::abs(k - std::round(k)) > 1e-6) ++offLayer;
+    }
+  }
+  EXPECT_EQ(offLayer, 0u) << "fluid within 3 dx of the pile off its offset surfaces";
+  const double V = 1 * 0.6 * 0.34 - std::numbers::pi * 0.01 * 0.34;
+  std::printf("  fluid volume / (tank below level - pile) = %.4f, %zu fluid\n", volume / V, fluid);
+  EXPECT_NEAR(volume / V, 1.0, 0.02);
+}
