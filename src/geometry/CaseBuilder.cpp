@@ -48,6 +48,10 @@ struct EntryState {
   int fluidLayers = 0;  // a solid body: fluid laid on its offset surfaces (fitFluidLayers)
 };
 
+bool isFluidItem(const std::vector<EntryState>& entries, const PointSet::Item& it) {
+  return entries[static_cast<std::size_t>(it.entry)].type == ParticleType::fluid;
+}
+
 // The lattice fluid within `layers` dx of a curved solid body is replaced by layers at (k + 1/2)
 // dx outside its surface (Shape::fluidLayerPoints: rings about a cylinder, else covers): the
 // lattice cut by a curved face leaves the fluid 0.75-1.5 dx from the body's outer layer, and in
@@ -58,9 +62,7 @@ struct EntryState {
 // body and no boundary particle is closer than dx/2; it takes that lattice point's group.
 std::size_t fitFluidLayers(PointSet& set, const std::vector<EntryState>& entries, const EntryState& body,
                            double dx) {
-  const auto isFluid = [&](const PointSet::Item& it) {
-    return entries[static_cast<std::size_t>(it.entry)].type == ParticleType::fluid;
-  };
+  const auto isFluid = [&](const PointSet::Item& it) { return isFluidItem(entries, it); };
   const FittedPoints cover = body.shape->fluidLayerPoints(body.fluidLayers);
   if (cover.points.empty()) return 0;
   // The removed lattice points, and the height range of each dx-wide column of them.
@@ -298,9 +300,7 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
   const double minWall = setup.getScalarOr("minWallDistance", std::min(0.5 * hCoef, 0.95));
   if (!(minWall >= 0 && minWall < 1)) setup.error("minWallDistance", "expected a fraction of dx in [0, 1)");
   r.minWallDistance = minWall;
-  const auto isFluid = [&](const PointSet::Item& it) {
-    return entries[static_cast<std::size_t>(it.entry)].type == ParticleType::fluid;
-  };
+  const auto isFluid = [&](const PointSet::Item& it) { return isFluidItem(entries, it); };
   r.droppedNearWalls = set.removeCloseTo(
       isFluid, [&](const PointSet::Item& it) { return !isFluid(it); }, minWall * dx);
 

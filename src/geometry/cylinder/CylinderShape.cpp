@@ -49,12 +49,10 @@ FittedPoints CylinderShape::fluidLayerPoints(int layers) const {
   if (!ringsFit()) return ImplicitShape::fluidLayerPoints(layers);
   const double dx = ctx_.dx;
   // A frame about the axis: e1 along the coordinate axis least aligned with it.
-  Vec3 least = Vec3::UnitX();
-  if (std::abs(axis_.y()) < std::abs(axis_[0]) && std::abs(axis_.y()) <= std::abs(axis_.z()))
-    least = Vec3::UnitY();
-  if (std::abs(axis_.z()) < std::abs(axis_[0]) && std::abs(axis_.z()) < std::abs(axis_.y()))
-    least = Vec3::UnitZ();
-  const Vec3 e1 = (least - least.dot(axis_) * axis_).normalized(), e2 = axis_.cross(e1);
+  Eigen::Index least = 0;
+  axis_.cwiseAbs().minCoeff(&least);
+  const Vec3 u = Vec3::Unit(least);
+  const Vec3 e1 = (u - u.dot(axis_) * axis_).normalized(), e2 = axis_.cross(e1);
   // Levels along the axis: the lattice's planes (i + 1/2) dx of the coordinate s = x . axis.
   const double s0 = p1_.dot(axis_);
   long j0 = 0, j1 = 0;
