@@ -4,11 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <utility>
 
 #include "boundary/Periodicity.hpp"
+#include "geometry/FluidRelaxation.hpp"
 #include "geometry/Hydrostatics.hpp"
 #include "geometry/PointSet.hpp"
 #include "geometry/Shape.hpp"
@@ -45,8 +47,20 @@ struct EntryState {
   bool solid = false;          // boundary layers inside the shape: fluid is never inside it
   bool containerWall = false;  // a wall with fluid inside it: layers outside its faces
   bool box = false;
-  int fluidLayers = 0;  // a solid body: fluid laid on its offset surfaces (fitFluidLayers)
+  int fluidLayers = 0;   // a solid body: fluid laid on its offset surfaces (fitFluidLayers)
+  double relaxBand = 0;  // a solid body: fluid within this of it relaxed (relaxBesideBodies) [m]
+  int relaxIterations = 0;
 };
+
+// Where fluid may be: inside a container, if any, and outside every solid body.
+bool fluidMayBe(const std::vector<EntryState>& entries, const Vec3& q) {
+  bool anyContainer = false, inContainer = false;
+  for (const auto& s : entries) {
+    if (s.solid && s.shape->inside(q)) return false;
+    if (s.containerWall) anyContainer = true, inContainer = inContainer || s.shape->inside(q);
+  }
+  return inContainer || !anyContainer;
+}
 
 bool isFluidItem(const std::vector<EntryState>& entries, const PointSet::Item& it) {
   return entries[static_cast<std::size_t>(it.entry)].type == ParticleType::fluid;
@@ -103,6 +117,52 @@ std::size_t fitFluidLayers(PointSet& set, const std::vector<EntryState>& entries
     ++added;
   }
   return added;
+}
+
+// The fluid within each asking body's band (Shape::fluidLayerDistance), deeper than 2h under its
+// column's top, relaxed (FluidRelaxation.hpp) among the points within 2h + 2 dx more; the rest,
+// and every boundary particle, fixed. Periodic images are not seen: keep the band away from a
+// periodic face.
+std::optional<CaseBuildResult::Relaxation> relaxBesideBodies(PointSet& set,
+                                                             const std::vector<EntryState>& entries,
+                                                             const LatticeContext& ctx,
+                                                             const std::string& kernel, double h,
+                                                             double minWall) {
+  int iterations = 0;
+  for (const auto& s : entries)
+    if (s.relaxBand > 0 && !s.box) iterations = std::max(iterations, s.relaxIterations);
+  if (iterations == 0) return std::nullopt;
+  const double dx = ctx.dx, reach = 2 * h + 2 * dx;
+  std::vector<Vec3> fluid;
+  for (const auto& it : set.items)
+    if (it.alive && isFluidItem(entries, it)) fluid.push_back(it.p);
+  const ColumnTops tops(fluid, dx, ctx.dimension);
+  RelaxationPoints pts;
+  std::vector<std::size_t> itemOf;
+  for (std::size_t k = 0; k < set.items.size(); ++k) {
+    const auto& it = set.items[k];
+    if (!it.alive) continue;
+    double beyond = std::numeric_limits<double>::infinity();  // outside the nearest band, [m]
+    for (const auto& s : entries)
+      if (s.relaxBand > 0 && !s.box)
+        beyond = std::min(beyond, s.shape->fluidLayerDistance(it.p) - s.relaxBand);
+    if (!(beyond < reach)) continue;
+    const bool isFluid = isFluidItem(entries, it);
+    const double level = isFluid ? tops.levelAbove(it.p, 0) : std::nan("");
+    const bool moves = isFluid && beyond < 0 && level - it.p.z() > 2 * h;
+    pts.p.push_back(it.p);
+    pts.volume.push_back(it.volume);
+    pts.kind.push_back(moves ? 1 : isFluid ? 0 : 2);
+    pts.zMax.push_back(moves ? level - 0.5 * dx : it.p.z());
+    itemOf.push_back(k);
+  }
+  RelaxationSettings rs;
+  rs.dx = dx, rs.h = h, rs.dimension = ctx.dimension, rs.kernel = kernel, rs.iterations = iterations;
+  rs.minWall = minWall * dx;
+  rs.allowed = [&](const Vec3& q) { return fluidMayBe(entries, q); };
+  const RelaxationResult res = relaxPoints(pts, rs);
+  for (std::size_t m = 0; m < itemOf.size(); ++m) set.items[itemOf[m]].p = pts.p[m];
+  return CaseBuildResult::Relaxation{res.moved, iterations, res.before, res.after, res.largestDisplacement};
 }
 
 std::filesystem::path caseDirOf(const Dictionary& setup) {
@@ -184,6 +244,19 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
                 "fluid layers follow a solid body (a structure, a paddle, or a wall with wallSide inside)");
       s.fluidLayers = static_cast<int>(d.getLabel("fluidLayers"));
       if (s.fluidLayers < 0 || s.fluidLayers > 6) d.error("fluidLayers", "expected 0 to 6 layers");
+    }
+    if (d.found("relaxFluid")) {
+      if (!s.solid)
+        d.error("relaxFluid",
+                "the fluid is relaxed beside a solid body (a structure, a paddle, or a wall with wallSide "
+                "inside)");
+      if (!d.isDict("relaxFluid"))
+        d.error("relaxFluid", "expected a dictionary: relaxFluid { band 0.4; iterations 300; }");
+      const Dictionary& rd = d.subDict("relaxFluid");
+      s.relaxBand = rd.getScalarOr("band", 8 * ctx.dx);
+      if (!(s.relaxBand > 0)) rd.error("band", "expected a positive distance from the body's surface [m]");
+      s.relaxIterations = static_cast<int>(rd.getLabelOr("iterations", 300));
+      if (s.relaxIterations < 1 || s.relaxIterations > 10000) rd.error("iterations", "expected 1 to 10000");
     }
     entries.push_back(std::move(s));
   }
@@ -304,6 +377,15 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
   r.droppedNearWalls = set.removeCloseTo(
       isFluid, [&](const PointSet::Item& it) { return !isFluid(it); }, minWall * dx);
 
+  // A relaxed start beside the bodies that ask for one; the point set's cells are stale after it.
+  for (const auto& s : entries)
+    if (s.relaxBand > 0 && s.box)
+      r.warnings.push_back("geometry entry '" + s.name +
+                           "': relaxFluid has no effect on a box (the fluid's lattice follows its faces)");
+  r.relaxation = relaxBesideBodies(
+      set, entries, ctx, sphProperties.getChoiceOr("kernel", {"WendlandC2", "cubicSpline"}, "WendlandC2"),
+      hCoef * dx, minWall);
+
   // Periodic directions (sphProperties' `periodic`, boundary/Periodicity.hpp): positions wrapped
   // into the domain box, the period; a particle that then falls on another (a wall layer laid
   // on both faces) is dropped.
@@ -360,16 +442,7 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
   // Each boundary particle's vector to its wall's surface (toWallX/Y/Z; fluid: 0), for the
   // ghost-node boundary: the first candidate whose mirror p + 2 v is where fluid may be (inside
   // a container, if any, and outside every solid body); none: 0 (plain DBC there).
-  bool anyContainer = false;
-  for (const auto& s : entries) anyContainer |= s.containerWall;
-  const auto fluidMayBe = [&](const Vec3& q) {
-    bool inContainer = !anyContainer;
-    for (const auto& s : entries) {
-      if (s.solid && s.shape->inside(q)) return false;
-      if (s.containerWall && s.shape->inside(q)) inContainer = true;
-    }
-    return inContainer;
-  };
+  const auto fluidMayBeAt = [&](const Vec3& q) { return fluidMayBe(entries, q); };
   std::vector<real>* toWall[3] = {&ps.addField("toWallX"), &ps.addField("toWallY"), &ps.addField("toWallZ")};
   for (const auto& it : set.items) {
     if (!it.alive) continue;
@@ -383,7 +456,7 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
                  static_cast<std::uint16_t>(it.group));
     if (s.type != ParticleType::fluid)
       for (const Vec3& v : s.shape->toWallCandidates(it.p))
-        if (fluidMayBe(it.p + 2 * v)) {
+        if (fluidMayBeAt(it.p + 2 * v)) {
           for (int a = 0; a < 3; ++a) toWall[a]->back() = real(v[a]);
           break;
         }

@@ -3,6 +3,7 @@
 // geometry entries applied in order, each as fluid, wall, structure, paddle or cut (see
 // docs/geometry.md); hydrostatic initial density (formulas.md (e)); mass rho0·dx^dim; ids unique.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,14 @@ struct CaseBuildResult {
     std::size_t particles;
   };
   std::vector<FluidLayers> fluidLayered;  // the solid bodies with fluid fitted to them
-  std::size_t droppedPeriodic = 0;        // points on another once wrapped into the period
-  std::vector<std::string> warnings;      // what setupCase prints before the summary
+  struct Relaxation {
+    std::size_t moved;
+    int iterations;
+    double before, after, largestDisplacement;  // mean h |sum V grad W| first and last; in dx
+  };
+  std::optional<Relaxation> relaxation;  // the fluid relaxed beside bodies (relaxFluid)
+  std::size_t droppedPeriodic = 0;       // points on another once wrapped into the period
+  std::vector<std::string> warnings;     // what setupCase prints before the summary
 };
 
 // The domain box: setupDict's `domain { min; max; }`, else the bounding box of the particles

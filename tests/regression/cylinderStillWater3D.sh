@@ -11,9 +11,15 @@
 #   0.10-0.13 m/s in a 2 m tank, 1-2 s); rings of fluid about it do not (-0.02 ... 0.00 m/s).
 #   Check: that mean below 0.03 m/s in magnitude at 0.5 and 1 s, no fluid inside r < a.
 #   (`layers=0`: the lattice, which fails it.)
+# - h = 1.5 dx with `relaxFluid { band 0.3; }` on the cylinder (session 30): the fluid within
+#   0.3 m of the face relaxed before the run (FluidRelaxation.hpp). Check: as the rings, |mean v_z|
+#   <= 0.03 m/s (measured +0.002 ... +0.005). (`relax=`: the lattice, +0.11 ... +0.12, fails it;
+#   `only=1`: this run alone.)
 . "$(dirname "$0")/common.sh.inc"
-run() {  # NAME HCOEF WALLLAYERS FLUIDLAYERS
+run() {  # NAME HCOEF WALLLAYERS FLUIDLAYERS [RELAXFLUID]
   freshCase "cylinderStillWater3D/$1" verticalCylinder3D
+  local relax=""
+  [ -z "${5:-}" ] || relax="relaxFluid { $5 }"
   rm constant/waveProperties
   sed -i "s/^hCoef .*/hCoef           $2;/; s/^\(    cflNumber  *\)[0-9.]*;/\10.4;/" constant/sphProperties
   cat > system/setupDict <<EOF
@@ -28,7 +34,7 @@ geometry
 {
     tank     { type box; role wall; min (6.0 1.9 0); max (7.2 3.1 0.8); open (zMax); }
     cylinder { type cylinder; role structure; point1 (6.6 2.5 -0.3); point2 (6.6 2.5 0.8); radius 0.23;
-               fluidLayers $4; }
+               fluidLayers $4; $relax }
     water    { type box; role fluid; min (6.0 1.9 0); max (7.2 3.1 \$depth); }
 }
 EOF
@@ -70,8 +76,8 @@ print("  bound: 0 inside r < a, no fluid lost%s" % ("" if bound is None else ", 
 sys.exit(0 if ok else 1)
 P
 }
-run h2.5 2.5 5 0
-check h2.5 ""
-run h1.5-fluidLayers 1.5 3 "${layers:-3}"
-check h1.5-fluidLayers 0.03
+[ -n "${only:-}" ] || { run h2.5 2.5 5 0; check h2.5 ""; }
+[ -n "${only:-}" ] || { run h1.5-fluidLayers 1.5 3 "${layers:-3}"; check h1.5-fluidLayers 0.03; }
+run h1.5-relaxed 1.5 3 0 "${relax-band 0.3; iterations 300;}"
+check h1.5-relaxed 0.03
 echo "cylinderStillWater3D: OK"

@@ -48,6 +48,11 @@ int main(int argc, char** argv) {
       std::cout << "  " << r.droppedNearWalls
                 << " fluid particles dropped: closer than minWallDistance·dx = " << r.minWallDistance
                 << " dx to a boundary particle\n";
+    if (r.relaxation)
+      std::cout << "  " << r.relaxation->moved << " fluid particles relaxed beside bodies in "
+                << r.relaxation->iterations << " moves: mean h|sum V grad W| " << r.relaxation->before
+                << " -> " << r.relaxation->after << ", largest displacement "
+                << r.relaxation->largestDisplacement << " dx\n";
     if (r.droppedPeriodic)
       std::cout << "  " << r.droppedPeriodic << " particles dropped: on another across a periodic face\n";
     std::cout << "  total " << ps.size() << " particles (fluid " << ps.count(ParticleType::fluid) << ", wall "

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "GeometryTestUtils.hpp"
+#include "core/Error.hpp"
 
 using namespace sph;
 using namespace sph::test;
@@ -234,4 +235,67 @@ TEST(CaseFeatures, FluidLayersFollowACurvedBody) {
   const double V = 1 * 0.6 * 0.34 - std::numbers::pi * 0.01 * 0.34;
   std::printf("  fluid volume / (tank below level - pile) = %.4f, %zu fluid\n", volume / V, fluid);
   EXPECT_NEAR(volume / V, 1.0, 0.02);
+}
+
+TEST(CaseFeatures, RelaxFluidEvensTheKernelSumBesideACurvedBody) {
+  // `relaxFluid { band 0.1; }` on the pile: the fluid within 0.1 m of its face, deeper than 2h,
+  // moves until sum_j V_j grad W_ij nearly vanishes; none enters the pile or comes nearer a
+  // boundary particle than minWallDistance (0.75 dx), none is lost, and each keeps its group.
+  std::string setup = pileInTank;
+  setup.replace(setup.find("radius 0.1; }"), 13, "radius 0.1; relaxFluid { band 0.1; iterations 200; } }");
+  const auto lattice = buildFrom(pileInTank);
+  const auto r = buildFrom(setup);
+  ASSERT_TRUE(r.relaxation.has_value());
+  EXPECT_FALSE(lattice.relaxation.has_value());
+  std::printf("  %zu relaxed: mean h|grad C| %.5f -> %.5f, largest displacement %.2f dx\n",
+              r.relaxation->moved, r.relaxation->before, r.relaxation->after,
+              r.relaxation->largestDisplacement);
+  EXPECT_GT(r.relaxation->moved, 1000u);  // about 2 pi 0.15 0.1 x 0.2 / 0.02^3 = 2 400
+  EXPECT_LT(r.relaxation->after, 0.2 * r.relaxation->before);
+  const ParticleStore& ps = r.particles;
+  ASSERT_EQ(ps.size(), lattice.particles.size());
+  EXPECT_EQ(ps.count(ParticleType::fluid), lattice.particles.count(ParticleType::fluid));
+  const double dx = 0.02, B = r.c0 * r.c0 * 1000 / 7;
+  std::vector<std::size_t> wall;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.type[i] != 0 && std::hypot(ps.x[i] - 0.5, ps.y[i] - 0.3) < 0.3) wall.push_back(i);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.type[i] != 0) continue;
+    const double dr =
+        std::hypot(std::hypot(ps.x[i] - lattice.particles.x[i], ps.y[i] - lattice.particles.y[i]),
+                   ps.z[i] - lattice.particles.z[i]);
+    if (dr < 1e-12) continue;
+    ++moved;
+    ASSERT_EQ(r.groups[ps.group[i]].name, "water");
+    ASSERT_LT(ps.z[i], 0.34);
+    ASSERT_GT(std::hypot(ps.x[i] - 0.5, ps.y[i] - 0.3), 0.1) << "fluid inside the pile";
+    for (std::size_t w : wall)
+      ASSERT_GE(std::hypot(std::hypot(ps.x[i] - ps.x[w], ps.y[i] - ps.y[w]), ps.z[i] - ps.z[w]),
+                0.75 * dx * (1 - 1e-9))
+          << "fluid " << i << " moved nearer than 0.75 dx to a boundary particle";
+    // The density is hydrostatic at the new height (formulas.md (e)).
+    ASSERT_NEAR(B * (std::pow(ps.rho[i] / 1000, 7) - 1), 1000 * 9.81 * (0.34 - ps.z[i]),
+                1e-6 * 1000 * 9.81 * 0.34);
+  }
+  EXPECT_EQ(moved, r.relaxation->moved);
+
+  // Bad input names the key.
+  const auto keyOf = [](const std::string& s) {
+    try {
+      buildFrom(s);
+    } catch (const FatalIOError& e) {
+      return std::string(e.key()) + ": " + e.what();
+    }
+    return std::string("no error");
+  };
+  std::string onFluid = pileInTank;
+  onFluid.replace(onFluid.find("level 0.34; }"), 13, "level 0.34; relaxFluid { } }");
+  EXPECT_EQ(keyOf(onFluid).rfind("relaxFluid:", 0), 0u) << keyOf(onFluid);
+  std::string badBand = pileInTank;
+  badBand.replace(badBand.find("radius 0.1; }"), 13, "radius 0.1; relaxFluid { band -1; } }");
+  EXPECT_EQ(keyOf(badBand).rfind("band:", 0), 0u) << keyOf(badBand);
+  std::string notDict = pileInTank;
+  notDict.replace(notDict.find("radius 0.1; }"), 13, "radius 0.1; relaxFluid 0.1; }");
+  EXPECT_NE(keyOf(notDict).find("expected a dictionary"), std::string::npos) << keyOf(notDict);
 }
