@@ -98,6 +98,17 @@ setMinWallDistance() {
   sed -i "s/^depth .*/&\nminWallDistance $1;/" system/setupDict
   grep -q "^minWallDistance $1;" system/setupDict || { echo "setMinWallDistance: no depth entry in system/setupDict" >&2; return 1; }
 }
+# setCylinderRelax B|lattice: the tutorial's relaxed start beside the cylinder with band B [m], or
+# none (the lattice cut by its face, every run before session 30; docs/geometry.md)
+setCylinderRelax() {
+  grep -q "^        relaxFluid " system/setupDict || { echo "setCylinderRelax: no relaxFluid in system/setupDict" >&2; return 1; }
+  if [ "$1" = lattice ]; then
+    sed -i "/^        relaxFluid /d" system/setupDict
+  else
+    sed -i "s/^\(        relaxFluid  *{ band \)[0-9.]*;/\1$1;/" system/setupDict
+    grep -q "^        relaxFluid  *{ band $1;" system/setupDict || { echo "setCylinderRelax: band not set" >&2; return 1; }
+  fi
+}
 # setCylinderFluidLayers N: the fluid within N dx of the cylinder in rings about it (docs/geometry.md)
 setCylinderFluidLayers() {
   sed -i "s/^\(        radius  0.23;\)/\1\n        fluidLayers $1;/" system/setupDict
@@ -298,6 +309,8 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # cylinderDelta=D: the Fourtakas coefficient D instead of 0.1 (label -deltaD; session 28).
   # cylinderFluidLayers=N: the fluid within N dx of the cylinder laid in rings about it
   # (setupDict's fluidLayers, docs/geometry.md), not the lattice cut by its face (label -fluidLayersN).
+  # cylinderRelax=lattice: no relaxed start beside the cylinder (label -lattice: the tutorial
+  # until session 30); =B: the relaxed band B m wide instead of the tutorial's 0.4 (label -relaxB).
   local dx=$1 cfl=$2 c H tol label ops=() corrLabel=""
   shift 2
   [ "${cylinderVisc:-laminar}" = laminar ] || ops=("setViscosity $cylinderVisc")
@@ -331,6 +344,13 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [[ "$cylinderFluidLayers" =~ ^[1-6]$ ]] || { echo "cylinderFluidLayers: 1 to 6, not '$cylinderFluidLayers'" >&2; return 1; }
     ops+=("setCylinderFluidLayers $cylinderFluidLayers")
   fi
+  case "${cylinderRelax:-}" in
+    "") ;;
+    lattice) ops+=("setCylinderRelax lattice") ;;
+    *)
+      [[ "$cylinderRelax" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderRelax: lattice or a band [m], not '$cylinderRelax'" >&2; return 1; }
+      ops+=("setCylinderRelax $cylinderRelax") ;;
+  esac
   case "${cylinderSides:-walls}" in
     walls) ;;
     periodic) ops+=(setPeriodicSides) ;;
@@ -355,6 +375,7 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [ -z "${cylinderMinWall:-}" ] || label=$label-mw$cylinderMinWall
     [ -z "${cylinderDelta:-}" ] || label=$label-delta$cylinderDelta
     [ -z "${cylinderFluidLayers:-}" ] || label=$label-fluidLayers$cylinderFluidLayers
+    case "${cylinderRelax:-}" in "") ;; lattice) label=$label-lattice ;; *) label=$label-relax$cylinderRelax ;; esac
     [ "${cylinderEmpty:-}" = yes ] && label=$label-noCylinder
     run verticalCylinder3D "$label" verticalCylinder3D "setKey system/setupDict dx $dx" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
@@ -498,6 +519,7 @@ studyRuns() {
   cylinderHCoef=2.5 cylinderCases 0.05 0.4 A
   cylinderHCoef=2.5 cylinderMinWall=0.95 cylinderDelta=0.02 cylinderCases 0.05 0.4 A
   cylinderFluidLayers=3 cylinderCases 0.05 0.4 A
+  cylinderRelax=lattice cylinderCases 0.05 0.4 A
   cylinderHalf 0.05 0.4 paper A
   cylinderVisc=laminar cylinderFoot=throughBed cylinderHalf 0.05 0.4 ghost A
   breakwaterCases 0.02
