@@ -553,7 +553,7 @@ levelRuns() {  # LEVEL: the level's runs
         lobovskyLadder 0.002
         wavesLadder 20 0.006
         sphericLadder 2 0.0092
-        cylinderCases 0.025 0.2 A B
+        cylinderCases 0.025 0.4 A B  # cflNumber 0.4 as --standard (session 13)
       fi
       ;;
   esac
