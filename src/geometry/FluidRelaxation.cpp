@@ -53,7 +53,7 @@ RelaxationResult relax(RelaxationPoints& pts, const RelaxationSettings& s, const
   std::vector<double> nearestWall(moving.size());
   // Cells of 2h + 0.2 dx, rebuilt every 5 moves (each at most 0.02 dx): no pair within 2h missed.
   const int rebuildEvery = 5;
-  const double L = support + 10 * rebuildEvery * cap;
+  const double L = support + 2 * rebuildEvery * cap;
   auto gradients = [&](const HashGrid& grid, double& mean) {
     double sum = 0;
 #pragma omp parallel for schedule(static) reduction(+ : sum)
