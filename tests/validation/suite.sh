@@ -553,7 +553,7 @@ levelRuns() {  # LEVEL: the level's runs
         lobovskyLadder 0.002
         wavesLadder 20 0.006
         sphericLadder 2 0.0092
-        cylinderCases 0.025 0.4 A B  # cflNumber 0.4 as --standard (session 13)
+        cylinderCases 0.02 0.4 A B  # the paper's dx (§6.1), cflNumber 0.4 as --standard
       fi
       ;;
   esac
