@@ -8,7 +8,8 @@
 # window 6-9.6 s: after the ramped train has reached the cylinder and before its reflection can
 # come back from the paddle. With the cylinder centred, the side walls are the symmetry planes of
 # a row of cylinders 1.5 m apart, so no transverse mode is excited below 2 pi / 1.5 m^-1 > k.
-#   [delta=D] [hCoef=C] [layers=N] [models='E; ...'] [height=H] tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
+#   [delta=D] [hCoef=C] [layers=N] [models='E; ...'] [height=H] [relax=lattice]
+#     tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
 # Prints linearBasin.py's tables: the force per period and over the window, the gauges, probes;
 # then the force of the pressure over the face (cylinderPressure). delta=D: the delta-SPH
 # coefficient instead of the tutorial's; hCoef=C: h = C dx instead of the tutorial's 1.5 dx;
@@ -18,6 +19,8 @@
 # constant/sphProperties, e.g. models='kernelCorrection CSPM; turbulence SPS;' (docs/models.md).
 # height=H: the wave maker's target height instead of case A's 6 cm; the theory stays case A's
 # (compare with --phase's figures, which are taken against the height that arrives).
+# relax=lattice: no relaxed start beside the cylinder (the tutorial's since session 30), as every
+# run of this script documented before then.
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$1 dx=$2 walls=${3:-paper}
@@ -35,6 +38,7 @@ cp -r "$root/tutorials/verticalCylinder3D" "$dir"
 cd "$dir"
 rm -f Allrun Allclean
 f=system/setupDict
+case "${relax:-}" in "") ;; lattice) sed -i "/^        relaxFluid /d" $f ;; *) echo "cylinderChannel.sh: relax '$relax': expected lattice" >&2; exit 1 ;; esac
 sed -i "s/^dx .*/dx          $dx;/; s/(12.1  5.1  1.5)/(8.1 1.6 1.5)/; s/(12 5 0.8)/(8 1.5 0.8)/; s/(0.2 5 0.8)/(0.2 1.5 0.8)/" $f
 sed -i 's/(12 5 $depth)/(8 1.5 $depth)/; s/(6.6 2.5 -0.15)/(3.6 0.75 -0.15)/; s/(6.6 2.5 0.8)/(3.6 0.75 0.8)/' $f
 sed -i 's/x0              9;/x0              5;/' constant/waveProperties

@@ -7,8 +7,9 @@
 # deviation about a running mean of 9 samples, 3-4 s). Measured in session 15: through the bed
 # with densityFromPressure lost fluid through the seam (172 particles) and its force scattered
 # by 98 N; the other three lost none and scattered by under 0.5 N. Since session 16 setupCase
-# keeps the bed's particles in the cylinder's skin (docs/geometry.md) and none is lost.
-#   tests/validation/cylinderSeam.sh [DIR]   (default validation/cylinderSeam)
+# keeps the bed's particles in the cylinder's skin (docs/geometry.md) and none is lost. Since
+# session 30 the runs start relaxed beside the cylinder, as the tutorial (relax=lattice: not).
+#   [relax=lattice] tests/validation/cylinderSeam.sh [DIR]   (default validation/cylinderSeam)
 set -u
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${1:-$root/validation/cylinderSeam}
@@ -23,6 +24,7 @@ one() {  # NAME: through|onbed - paper|dfp
   cd "$dir" || exit 1
   rm constant/waveProperties
   [ "${1%%-*}" = through ] || setCylinderOnBed
+  [ "${relax:-}" != lattice ] || setCylinderRelax lattice || exit 1
   setWalls "${1#*-}" || exit 1
   $PY - <<'P' || exit 1
 import re
