@@ -442,7 +442,6 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
   // Each boundary particle's vector to its wall's surface (toWallX/Y/Z; fluid: 0), for the
   // ghost-node boundary: the first candidate whose mirror p + 2 v is where fluid may be (inside
   // a container, if any, and outside every solid body); none: 0 (plain DBC there).
-  const auto fluidMayBeAt = [&](const Vec3& q) { return fluidMayBe(entries, q); };
   std::vector<real>* toWall[3] = {&ps.addField("toWallX"), &ps.addField("toWallY"), &ps.addField("toWallZ")};
   for (const auto& it : set.items) {
     if (!it.alive) continue;
@@ -456,7 +455,7 @@ CaseBuildResult buildCase(const Dictionary& setup, const Dictionary& sphProperti
                  static_cast<std::uint16_t>(it.group));
     if (s.type != ParticleType::fluid)
       for (const Vec3& v : s.shape->toWallCandidates(it.p))
-        if (fluidMayBeAt(it.p + 2 * v)) {
+        if (fluidMayBe(entries, it.p + 2 * v)) {
           for (int a = 0; a < 3; ++a) toWall[a]->back() = real(v[a]);
           break;
         }

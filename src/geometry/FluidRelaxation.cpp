@@ -48,7 +48,8 @@ RelaxationResult relax(RelaxationPoints& pts, const RelaxationSettings& s, const
     if (pts.kind[i] == 1) moving.push_back(static_cast<std::uint32_t>(i));
   res.moved = moving.size();
   if (moving.empty()) return res;
-  const std::vector<Vec3> start = pts.p;
+  std::vector<Vec3> start;
+  for (std::uint32_t i : moving) start.push_back(pts.p[i]);
   std::vector<Vec3> step(moving.size());
   std::vector<double> nearestWall(moving.size());
   // Cells of 2h + 0.2 dx, rebuilt every 5 moves (each at most 0.02 dx): no pair within 2h missed.
@@ -100,8 +101,8 @@ RelaxationResult relax(RelaxationPoints& pts, const RelaxationSettings& s, const
     grid = std::make_unique<HashGrid>(pts.p, L, s.dimension);
     gradients(*grid, res.after);
   }
-  for (std::uint32_t i : moving)
-    res.largestDisplacement = std::max(res.largestDisplacement, (pts.p[i] - start[i]).norm() / dx);
+  for (std::size_t m = 0; m < moving.size(); ++m)
+    res.largestDisplacement = std::max(res.largestDisplacement, (pts.p[moving[m]] - start[m]).norm() / dx);
   return res;
 }
 
