@@ -119,10 +119,10 @@ std::size_t fitFluidLayers(PointSet& set, const std::vector<EntryState>& entries
   return added;
 }
 
-// The fluid within each asking body's band (Shape::fluidLayerDistance), deeper than 2h under its
-// column's top, relaxed (FluidRelaxation.hpp) among the points within 2h + 2 dx more; the rest,
+// The fluid within each asking body's band (Shape::fluidLayerDistance) relaxed (FluidRelaxation.hpp)
+// among the points within 2h + 2 dx more, each fluid point mirrored in its column's top; the rest,
 // and every boundary particle, fixed. Periodic images are not seen: keep the band away from a
-// periodic face.
+// periodic face; nor is a free surface at the side: keep it away from one.
 std::optional<CaseBuildResult::Relaxation> relaxBesideBodies(PointSet& set,
                                                              const std::vector<EntryState>& entries,
                                                              const LatticeContext& ctx,
@@ -149,8 +149,9 @@ std::optional<CaseBuildResult::Relaxation> relaxBesideBodies(PointSet& set,
     if (!(beyond < reach)) continue;
     const bool isFluid = isFluidItem(entries, it);
     const double level = isFluid ? tops.levelAbove(it.p, 0) : std::nan("");
-    const bool moves = isFluid && beyond < 0 && level - it.p.z() > 2 * h;
+    const bool moves = isFluid && beyond < 0 && std::isfinite(level);
     pts.p.push_back(it.p);
+    pts.surface.push_back(level);
     pts.volume.push_back(it.volume);
     pts.kind.push_back(moves ? 1 : isFluid ? 0 : 2);
     pts.zMax.push_back(moves ? level - 0.5 * dx : it.p.z());

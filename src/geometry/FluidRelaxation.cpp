@@ -48,6 +48,24 @@ RelaxationResult relax(RelaxationPoints& pts, const RelaxationSettings& s, const
     if (pts.kind[i] == 1) moving.push_back(static_cast<std::uint32_t>(i));
   res.moved = moving.size();
   if (moving.empty()) return res;
+  // Mirror images in the free surface, appended (kind 0) and dropped at the end.
+  const std::size_t n0 = pts.p.size();
+  std::vector<std::uint32_t> source;
+  std::vector<double> plane;
+  for (std::size_t i = 0; i < n0 && !pts.surface.empty(); ++i) {
+    const double zs = pts.surface[i];
+    if (pts.kind[i] == 2 || !std::isfinite(zs)) continue;
+    const Vec3 q(pts.p[i].x(), pts.p[i].y(), 2 * zs - pts.p[i].z());
+    if (!s.allowed(q)) continue;
+    source.push_back(static_cast<std::uint32_t>(i)), plane.push_back(zs);
+    pts.p.push_back(q), pts.volume.push_back(pts.volume[i]), pts.kind.push_back(0), pts.zMax.push_back(q.z());
+  }
+  const auto followSources = [&] {
+    for (std::size_t k = 0; k < source.size(); ++k) {
+      const Vec3& q = pts.p[source[k]];
+      pts.p[n0 + k] = Vec3(q.x(), q.y(), 2 * plane[k] - q.z());
+    }
+  };
   std::vector<Vec3> start;
   for (std::uint32_t i : moving) start.push_back(pts.p[i]);
   std::vector<Vec3> step(moving.size());
@@ -88,19 +106,22 @@ RelaxationResult relax(RelaxationPoints& pts, const RelaxationSettings& s, const
       const double n = d.norm();
       if (n > cap) d *= cap / n;
       const std::uint32_t i = moving[m];
-      const Vec3 q = pts.p[i] + d;
-      bool ok = q.z() <= pts.zMax[i] && s.allowed(q);
+      Vec3 q = pts.p[i] + d;
+      if (q.z() > pts.zMax[i]) q.z() = std::max(pts.zMax[i], pts.p[i].z());  // no higher than zMax
+      bool ok = s.allowed(q);
       if (ok && nearestWall[m] - cap < s.minWall)  // the nearest boundary particle may now be too near
         grid->forEachCandidate(q, [&](std::uint32_t j) {
           if (pts.kind[j] == 2 && (q - pts.p[j]).norm() < s.minWall) ok = false;
         });
       if (ok) pts.p[i] = q;
     }
+    followSources();
   }
   {
     grid = std::make_unique<HashGrid>(pts.p, L, s.dimension);
     gradients(*grid, res.after);
   }
+  pts.p.resize(n0), pts.volume.resize(n0), pts.kind.resize(n0), pts.zMax.resize(n0);
   for (std::size_t m = 0; m < moving.size(); ++m)
     res.largestDisplacement = std::max(res.largestDisplacement, (pts.p[moving[m]] - start[m]).norm() / dx);
   return res;

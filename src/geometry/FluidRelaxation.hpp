@@ -6,9 +6,11 @@
 //   dr_i = -1/2 h^2 sum_j V_j grad_i W_ij   (Fickian shifting, Lind et al. 2012, as a pseudo-time
 //                                            iteration; every neighbour, boundary too),
 // capped at 0.02 dx a move, the others fixed (Jacobi: each move from the last positions, so the
-// result does not depend on the thread count). A move is refused that would put the particle
-// where `allowed` says no (inside a solid body), above its `zMax`, or closer than `minWall` to a
-// boundary particle.
+// result does not depend on the thread count). A move is held at the point's `zMax` and refused
+// that would put it where `allowed` says no (inside a solid body) or closer than `minWall` to a
+// boundary particle. A fluid point given a free surface above it sees its mirror image there
+// (z' = 2 z_s - z, dropped where `allowed` says no), so the water's top relaxes as its interior
+// does instead of spreading upward.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -23,6 +25,7 @@ struct RelaxationPoints {
   std::vector<double> volume;      // V_j in dx^dim
   std::vector<std::uint8_t> kind;  // 0: fixed fluid, 1: moves, 2: boundary (fixed)
   std::vector<double> zMax;        // the highest a moving point may go (others: unused)
+  std::vector<double> surface;     // fluid: the free surface it is mirrored in (NaN: none); may be empty
 };
 
 struct RelaxationSettings {

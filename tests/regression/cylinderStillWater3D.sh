@@ -13,7 +13,8 @@
 #   (`layers=0`: the lattice, which fails it.)
 # - h = 1.5 dx with `relaxFluid { band 0.3; }` on the cylinder (session 30): the fluid within
 #   0.3 m of the face relaxed before the run (FluidRelaxation.hpp). Check: as the rings, |mean v_z|
-#   <= 0.03 m/s (measured +0.002 ... +0.005). (`relax=`: the lattice, +0.11 ... +0.12, fails it;
+#   <= 0.03 m/s (measured +0.006 ... +0.011; +0.002 ... +0.005 with the top 2h held on the lattice,
+#   before session 31). (`relax=`: the lattice, +0.11 ... +0.12, fails it;
 #   `only=1`: this run alone.)
 . "$(dirname "$0")/common.sh.inc"
 run() {  # NAME HCOEF WALLLAYERS FLUIDLAYERS [RELAXFLUID]

@@ -238,9 +238,10 @@ TEST(CaseFeatures, FluidLayersFollowACurvedBody) {
 }
 
 TEST(CaseFeatures, RelaxFluidEvensTheKernelSumBesideACurvedBody) {
-  // `relaxFluid { band 0.1; }` on the pile: the fluid within 0.1 m of its face, deeper than 2h,
-  // moves until sum_j V_j grad W_ij nearly vanishes; none enters the pile or comes nearer a
-  // boundary particle than minWallDistance (0.75 dx), none is lost, and each keeps its group.
+  // `relaxFluid { band 0.1; }` on the pile: the fluid within 0.1 m of its face, mirrored in the
+  // level, moves until sum_j V_j grad W_ij nearly vanishes; the top 2h moves too but none rises
+  // above the top layer (z = 0.33), enters the pile or comes nearer a boundary particle than
+  // minWallDistance (0.75 dx); none is lost, and each keeps its group.
   std::string setup = pileInTank;
   setup.replace(setup.find("radius 0.1; }"), 13, "radius 0.1; relaxFluid { band 0.1; iterations 200; } }");
   const auto lattice = buildFrom(pileInTank);
@@ -259,7 +260,7 @@ TEST(CaseFeatures, RelaxFluidEvensTheKernelSumBesideACurvedBody) {
   std::vector<std::size_t> wall;
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (ps.type[i] != 0 && std::hypot(ps.x[i] - 0.5, ps.y[i] - 0.3) < 0.3) wall.push_back(i);
-  std::size_t moved = 0;
+  std::size_t moved = 0, movedTop = 0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.type[i] != 0) continue;
     const double dr =
@@ -267,8 +268,9 @@ TEST(CaseFeatures, RelaxFluidEvensTheKernelSumBesideACurvedBody) {
                    ps.z[i] - lattice.particles.z[i]);
     if (dr < 1e-12) continue;
     ++moved;
+    if (ps.z[i] > 0.34 - 3 * dx) ++movedTop;
     ASSERT_EQ(r.groups[ps.group[i]].name, "water");
-    ASSERT_LT(ps.z[i], 0.34);
+    ASSERT_LE(ps.z[i], 0.33 + 1e-12);
     ASSERT_GT(std::hypot(ps.x[i] - 0.5, ps.y[i] - 0.3), 0.1) << "fluid inside the pile";
     for (std::size_t w : wall)
       ASSERT_GE(std::hypot(std::hypot(ps.x[i] - ps.x[w], ps.y[i] - ps.y[w]), ps.z[i] - ps.z[w]),
@@ -279,6 +281,8 @@ TEST(CaseFeatures, RelaxFluidEvensTheKernelSumBesideACurvedBody) {
                 1e-6 * 1000 * 9.81 * 0.34);
   }
   EXPECT_EQ(moved, r.relaxation->moved);
+  std::printf("  %zu of them in the top 2h\n", movedTop);
+  EXPECT_GT(movedTop, 500u);  // about 2 pi 0.15 0.1 x 0.06 / 0.02^3 = 700
 
   // Bad input names the key.
   const auto keyOf = [](const std::string& s) {

@@ -17,6 +17,15 @@ namespace {
 void bruteForce(RelaxationPoints& pts, const RelaxationSettings& s) {
   const WendlandC2<3> ker(s.h);
   const double support = 2 * s.h, cap = 0.02 * s.dx, V = std::pow(s.dx, 3);
+  const std::size_t n0 = pts.p.size();
+  std::vector<std::size_t> source;  // the mirror images in the free surface, appended
+  for (std::size_t i = 0; i < n0; ++i)
+    if (pts.kind[i] != 2 && std::isfinite(pts.surface[i]) &&
+        s.allowed(Vec3(pts.p[i].x(), pts.p[i].y(), 2 * pts.surface[i] - pts.p[i].z()))) {
+      source.push_back(i);
+      pts.p.emplace_back(pts.p[i].x(), pts.p[i].y(), 2 * pts.surface[i] - pts.p[i].z());
+      pts.volume.push_back(pts.volume[i]), pts.kind.push_back(0);
+    }
   const std::size_t n = pts.p.size();
   for (int it = 0; it < s.iterations; ++it) {
     std::vector<Vec3> step(n, Vec3::Zero());
@@ -37,21 +46,27 @@ void bruteForce(RelaxationPoints& pts, const RelaxationSettings& s) {
       if (pts.kind[i] != 1) continue;
       Vec3 d = step[i];
       if (d.norm() > cap) d *= cap / d.norm();
-      const Vec3 q = pts.p[i] + d;
-      bool ok = q.z() <= pts.zMax[i] && s.allowed(q);
+      Vec3 q = pts.p[i] + d;
+      if (q.z() > pts.zMax[i]) q.z() = std::max(pts.zMax[i], pts.p[i].z());
+      bool ok = s.allowed(q);
       for (std::size_t j = 0; ok && j < n; ++j)
         if (pts.kind[j] == 2 && (q - pts.p[j]).norm() < s.minWall) ok = false;
       if (ok) pts.p[i] = q;
     }
+    for (std::size_t k = 0; k < source.size(); ++k)
+      pts.p[n0 + k] =
+          Vec3(pts.p[source[k]].x(), pts.p[source[k]].y(), 2 * pts.surface[source[k]] - pts.p[source[k]].z());
   }
+  pts.p.resize(n0), pts.volume.resize(n0), pts.kind.resize(n0);
 }
 
 }  // namespace
 
 TEST(FluidRelaxation, MatchesABruteForceTwin) {
   // A jittered lattice of 12^3 points over a bed of boundary particles, a sphere of fixed
-  // fluid in its middle; the rest moves, never above z = 0.2 nor into the column x, y < 0.03,
-  // nor nearer the bed than 0.75 dx (mutations: no skin below 2h, or no refusals, fail it).
+  // fluid in its middle, a free surface at z = 0.24 above all but the corner x, y > 0.18; the
+  // rest moves, held at z = 0.23 and never into the column x, y < 0.03, nor nearer the bed than
+  // 0.75 dx (mutations: no skin below 2h, no refusals, or images that stay put, fail it).
   const double dx = 0.02;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-0.3 * dx, 0.3 * dx);
@@ -65,7 +80,8 @@ TEST(FluidRelaxation, MatchesABruteForceTwin) {
         pts.p.push_back(p);
         pts.volume.push_back(k < 0 ? 0.9 : 1.0);
         pts.kind.push_back(k < 0 ? 2 : fixedFluid ? 0 : 1);
-        pts.zMax.push_back(k < 0 ? p.z() : 0.2);
+        pts.zMax.push_back(k < 0 ? p.z() : 0.23);
+        pts.surface.push_back(k < 0 || (p.x() > 0.18 && p.y() > 0.18) ? std::nan("") : 0.24);
       }
   RelaxationSettings s;
   s.dx = dx, s.h = 1.5 * dx, s.dimension = 3, s.iterations = 23, s.minWall = 0.75 * dx;
