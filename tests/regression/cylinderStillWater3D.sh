@@ -15,7 +15,8 @@
 #   0.3 m of the face relaxed before the run (FluidRelaxation.hpp). Check: as the rings, |mean v_z|
 #   <= 0.03 m/s (measured +0.006 ... +0.011; +0.002 ... +0.005 with the top 2h held on the lattice,
 #   before session 31). (`relax=`: the lattice, +0.11 ... +0.12, fails it;
-#   `only=1`: this run alone.)
+#   `only=1`: this run alone; `relaxHCoef=2.5`: it at h = 2.5 dx, +0.001 ... +0.004 measured,
+#   +0.016 ... +0.024 with the top 2h held, +0.106 from the lattice.)
 . "$(dirname "$0")/common.sh.inc"
 run() {  # NAME HCOEF WALLLAYERS FLUIDLAYERS [RELAXFLUID]
   freshCase "cylinderStillWater3D/$1" verticalCylinder3D
@@ -79,6 +80,8 @@ P
 }
 [ -n "${only:-}" ] || { run h2.5 2.5 5 0; check h2.5 ""; }
 [ -n "${only:-}" ] || { run h1.5-fluidLayers 1.5 3 "${layers:-3}"; check h1.5-fluidLayers 0.03; }
-run h1.5-relaxed 1.5 3 0 "${relax-band 0.3; iterations 300;}"
-check h1.5-relaxed 0.03
+rh=${relaxHCoef:-1.5}  # relaxHCoef=2.5: that run at h = 2.5 dx (5 layers)
+[[ "$rh" =~ ^[0-9]*\.?[0-9]+$ ]] || fail "relaxHCoef: a number, not '$rh'"
+run "h$rh-relaxed" "$rh" "$(awk -v c="$rh" 'BEGIN { print (c > 2 ? 5 : 3) }')" 0 "${relax-band 0.3; iterations 300;}"
+check "h$rh-relaxed" 0.03
 echo "cylinderStillWater3D: OK"
