@@ -66,7 +66,8 @@ TEST(FluidRelaxation, MatchesABruteForceTwin) {
   // A jittered lattice of 12^3 points over a bed of boundary particles, a sphere of fixed
   // fluid in its middle, a free surface at z = 0.24 above all but the corner x, y > 0.18; the
   // rest moves, held at z = 0.23 and never into the column x, y < 0.03, nor nearer the bed than
-  // 0.75 dx (mutations: no skin below 2h, no refusals, or images that stay put, fail it).
+  // 0.75 dx. The bed is light (V = 0.3 dx^3), so it draws the fluid down and that refusal acts
+  // (mutations: no skin below 2h, no refusals, no minWall refusal, or images that stay put, fail it).
   const double dx = 0.02;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-0.3 * dx, 0.3 * dx);
@@ -78,7 +79,7 @@ TEST(FluidRelaxation, MatchesABruteForceTwin) {
                      (k + 0.5) * dx + (k < 0 ? 0 : jitter(rng)));
         const bool fixedFluid = (p - Vec3(0.12, 0.12, 0.12)).norm() < 0.05;
         pts.p.push_back(p);
-        pts.volume.push_back(k < 0 ? 0.9 : 1.0);
+        pts.volume.push_back(k < 0 ? 0.3 : 1.0);
         pts.kind.push_back(k < 0 ? 2 : fixedFluid ? 0 : 1);
         pts.zMax.push_back(k < 0 ? p.z() : 0.23);
         pts.surface.push_back(k < 0 || (p.x() > 0.18 && p.y() > 0.18) ? std::nan("") : 0.24);
