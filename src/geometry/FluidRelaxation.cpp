@@ -52,19 +52,17 @@ RelaxationResult relax(RelaxationPoints& pts, const RelaxationSettings& s, const
   const std::size_t n0 = pts.p.size();
   std::vector<std::uint32_t> source;
   std::vector<double> plane;
+  const auto mirror = [](const Vec3& p, double zs) { return Vec3(p.x(), p.y(), 2 * zs - p.z()); };
   for (std::size_t i = 0; i < n0 && !pts.surface.empty(); ++i) {
     const double zs = pts.surface[i];
     if (pts.kind[i] == 2 || !std::isfinite(zs)) continue;
-    const Vec3 q(pts.p[i].x(), pts.p[i].y(), 2 * zs - pts.p[i].z());
+    const Vec3 q = mirror(pts.p[i], zs);
     if (!s.allowed(q)) continue;
     source.push_back(static_cast<std::uint32_t>(i)), plane.push_back(zs);
     pts.p.push_back(q), pts.volume.push_back(pts.volume[i]), pts.kind.push_back(0), pts.zMax.push_back(q.z());
   }
   const auto followSources = [&] {
-    for (std::size_t k = 0; k < source.size(); ++k) {
-      const Vec3& q = pts.p[source[k]];
-      pts.p[n0 + k] = Vec3(q.x(), q.y(), 2 * plane[k] - q.z());
-    }
+    for (std::size_t k = 0; k < source.size(); ++k) pts.p[n0 + k] = mirror(pts.p[source[k]], plane[k]);
   };
   std::vector<Vec3> start;
   for (std::uint32_t i : moving) start.push_back(pts.p[i]);

@@ -80,8 +80,8 @@ P
 }
 [ -n "${only:-}" ] || { run h2.5 2.5 5 0; check h2.5 ""; }
 [ -n "${only:-}" ] || { run h1.5-fluidLayers 1.5 3 "${layers:-3}"; check h1.5-fluidLayers 0.03; }
-rh=${relaxHCoef:-1.5}  # relaxHCoef=2.5: that run at h = 2.5 dx (5 layers)
+rh=${relaxHCoef:-1.5}  # relaxHCoef=2.5: that run at h = 2.5 dx (walls as thick as the support 2h)
 [[ "$rh" =~ ^[0-9]*\.?[0-9]+$ ]] || fail "relaxHCoef: a number, not '$rh'"
-run "h$rh-relaxed" "$rh" "$(awk -v c="$rh" 'BEGIN { print (c > 2 ? 5 : 3) }')" 0 "${relax-band 0.3; iterations 300;}"
+run "h$rh-relaxed" "$rh" "$(awk -v c="$rh" 'BEGIN { n = int(2 * c); print (n < 2 * c ? n + 1 : n) }')" 0 "${relax-band 0.3; iterations 300;}"
 check "h$rh-relaxed" 0.03
 echo "cylinderStillWater3D: OK"
