@@ -12,7 +12,8 @@
 // boundary neighbours differ only through arithmetic (a 0/1 fluid flag), not branches.
 //
 // Passes per evaluation: (1) EOS pressure, volumes; (2) boundary particles: continuity from
-// fluid neighbours (Eq. 11) and, for the modified DBC, Shepard pressure (Eq. 13-15);
+// fluid neighbours (Eq. 11) and, for the modified DBC, Shepard pressure (Eq. 13-15; near a
+// moving body the density then follows the pressure);
 // (2b) only with CSPM or SPS, fluid particles: the correction matrix L_i (Eq. 4) and the
 // velocity gradient, eddy viscosity and SPS stress (Eq. 8-9), then the ghosts' stresses from
 // their owners; (3) fluid particles: continuity (Eq. 11), momentum (Eq. 12, with the tau term
@@ -135,8 +136,9 @@ class Interactions final : public ForceModel {
   // particles are within s/2 of the cell box (skin bookkeeping), so a candidate is kept when
   // it is within 2h of the box grown by s/2. Returns the padded count.
   // Pre: for pass 2b and the shifting pass, which read positions, volumes, velocities (SPS),
-  // densities (Antuono) and the fluid flag only.
-  template <bool FluidOnly, bool Pre = false>
+  // densities (Antuono) and the fluid flag only. ForWalls: the boundary pass's neighbours, the
+  // fluid and, WithBodies, the paddles' and structures' particles (whether one moves in reach).
+  template <bool ForWalls, bool Pre = false, bool WithBodies = false>
   int stage(const ParticleStore& ps, const CellList& cells, std::uint32_t cell, detail::Stage<T>& s,
             const std::array<double, 3>& c) const {
     std::size_t total = 0;
@@ -149,7 +151,7 @@ class Interactions final : public ForceModel {
     const real *m = ps.mass.data(), *p = ps.p.data();
     const std::uint8_t* type = ps.type.data();
     int n = 0;
-    if constexpr (!FluidOnly) {
+    if constexpr (!ForWalls) {
       // Fluid pass: every candidate of the ranges, unfiltered, so the copy vectorises (the
       // pair terms of those beyond 2h vanish: the kernel is clamped to 0 there).
       cells.forEachRange(cell, [&](std::uint32_t b, std::uint32_t e) {
@@ -217,7 +219,8 @@ class Interactions final : public ForceModel {
             d2 += ey * ey;
           }
           const bool fluid = type[j] == 0;
-          const bool keep = d2 <= sup2 && (!FluidOnly || fluid);
+          const bool keep = d2 <= sup2 && (!ForWalls || fluid ||
+                                           (WithBodies && type[j] != std::uint8_t(ParticleType::wall)));
           s.x[n] = T(dx);
           s.z[n] = T(dz);
           s.vx[n] = T(vx[j]);
@@ -264,6 +267,7 @@ class Interactions final : public ForceModel {
     const real* p = ps.p.data();
     pNew_.resize(ps.size());
     real* pNew = pNew_.data();  // boundary pressures, copied to p after the pass (no race)
+    if constexpr (Bnd::shepard) sweptBy_.assign(ps.size(), 0);
     real* drho = rates.drho.data();
     real *ax = rates.ax.data(), *ay = rates.ay.data(), *az = rates.az.data();
     // Eq. 13's body force: g - a in a moving frame.
@@ -283,16 +287,17 @@ class Interactions final : public ForceModel {
         for (std::uint32_t i = b; i < e; ++i) any |= type[i] != 0;
         if (!any) continue;
         const auto c = cells.centre(cell);
-        const int n = stage<true>(ps, cells, cell, s, c);
+        const int n = stage<true, false, Bnd::shepard>(ps, cells, cell, s, c);
         const T* __restrict sx = s.x.data(), * __restrict sy = s.y.data(), * __restrict sz = s.z.data();
         const T* __restrict svx = s.vx.data(), * __restrict svy = s.vy.data(), * __restrict svz = s.vz.data();
         const T* __restrict srho = s.rho.data(), * __restrict sV = s.V.data(), * __restrict sp = s.p.data();
+        const T* __restrict sfl = s.fl.data();
         for (std::uint32_t i = b; i < e; ++i) {
           if (type[i] == 0) continue;
           const T xi = T(px[i] - c[0]), yi = T(py[i] - c[1]), zi = T(pz[i] - c[2]);
           const T vxi = T(vx[i]), vyi = T(vy[i]), vzi = T(vz[i]);
-          T sdr = 0, sw = 0, spw = 0, smu = 0;
-#pragma omp simd reduction(+ : sdr, sw, spw) reduction(max : smu)
+          T sdr = 0, sw = 0, spw = 0, smu = 0, smove = 0;
+#pragma omp simd reduction(+ : sdr, sw, spw, smove) reduction(max : smu)
           for (int k = 0; k < n; ++k) {
             const T drx = xi - sx[k], drz = zi - sz[k];
             const T dvx = vxi - svx[k], dvz = vzi - svz[k];
@@ -307,18 +312,27 @@ class Interactions final : public ForceModel {
             }
             const T r = simdSqrt(r2);
             const T F = ker.gradFactor(r);
-            sdr += sV[k] * udotr * F;  // Eq. 11 (fluid j only)
+            const T fl = sfl[k];
+            sdr += sV[k] * udotr * F * fl;  // Eq. 11 (fluid j only)
             if constexpr (Bnd::shepard) {
-              const T w = ker.W(r) * sV[k];  // Eq. 14-15
+              const T w = ker.W(r) * sV[k] * fl;  // Eq. 14-15
+              T u2 = svx[k] * svx[k] + svz[k] * svz[k];
+              if constexpr (Dim == 3) u2 += svy[k] * svy[k];
+              smove += r2 < sup2 ? (T(1) - fl) * u2 : T(0);  // a paddle or structure moving in reach
               sw += w;
               spw += w * bnd.pressureTerm(sp[k], srho[k], gdotr);
             }
-            const T mu = r2 < sup2 ? std::abs(udotr) / (r2 + eta2) : T(0);
+            const T mu = r2 < sup2 ? fl * std::abs(udotr) / (r2 + eta2) : T(0);
             smu = smu > mu ? smu : mu;
           }
           drho[i] = real(rho[i] * double(sdr));
           ax[i] = ay[i] = az[i] = 0;
           pNew[i] = real(bnd.pressure(p[i], double(spw), double(sw)));
+          if constexpr (Bnd::shepard) {
+            const bool moving = type[i] == std::uint8_t(ParticleType::paddle) &&
+                                vxi * vxi + (Dim == 3 ? vyi * vyi : T(0)) + vzi * vzi > T(0);
+            sweptBy_[i] = (type[i] == std::uint8_t(ParticleType::wall) && smove > T(0)) || moving;
+          }
           maxMu = std::max(maxMu, double(smu));
         }
       }
@@ -333,20 +347,26 @@ class Interactions final : public ForceModel {
       const std::size_t nOwned = ps.owned(), np = ps.size();
       const bool resetDensity = prm_.wallDensityFromPressure;
       const TaitEOS eos = prm_.eos;
+      const std::uint8_t* swept = sweptBy_.data();
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < nOwned; ++i)
         if (type[i] != 0) {
           pw[i] = pNew[i];
           // The wall's density follows its pressure (Eq. 10 inverted, not below rho0), so
           // p'_k of Eq. 13 is the previous p_k plus this step's compression, not a sum of
-          // every earlier impact.
-          if (resetDensity) rhoW[i] = real(std::max(eos.rho0, eos.density(std::max(double(pw[i]), 0.0))));
+          // every earlier impact. Always so for a paddle's particles and for the walls a
+          // paddle or structure moves past: the fluid that the body pushes out of their
+          // support reads as expansion, held at rho0, and its return as compression, so
+          // continuity alone ratchets them up (1000 -> 1037 kg/m^3 in one stroke in front of
+          // a paddle; docs/boundaries.md).
+          if (resetDensity || swept[i])
+            rhoW[i] = real(std::max(eos.rho0, eos.density(std::max(double(pw[i]), 0.0))));
         }
-      if (halo) halo->updatePressure(ps);  // ghosts' wall pressures from their owners
+      if (halo) halo->updatePressure(ps);  // ghosts' wall pressures and densities from their owners
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < np; ++i)
         if (type[i] != 0) {
-          if (resetDensity) V[i] = m[i] / rhoW[i];
+          V[i] = m[i] / rhoW[i];
           P[i] = pw[i] / (rhoW[i] * rhoW[i]);
         }
     }
@@ -801,6 +821,7 @@ class Interactions final : public ForceModel {
   Corr corr_;
   Turb turb_;
   std::vector<real> V_, P_, pNew_;
+  std::vector<std::uint8_t> sweptBy_;  // the boundary pass: density to follow pressure
   std::array<std::vector<real>, Corr::active ? kSym : 0> Linv_;  // CSPM: L_i^{-1} packed, per particle
   std::array<std::vector<real>, Turb::active ? kSym : 0> tau_;  // SPS: tau_i/rho_i^2 packed (ghosts: owners')
   std::array<std::vector<real>, kGrad ? Dim : 0> gradRho_;      // Antuono: <grad rho>^L_i (2D: x, z)

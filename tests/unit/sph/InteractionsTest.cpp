@@ -238,14 +238,22 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
     if (r2 >= 4 * h * h) return 0.0;
     return std::abs(dot(sub(v[i], v[j]), rij)) / (r2 + eta2);
   };
-  // Boundary particles: continuity from fluid (Eq. 11), modified DBC pressure (Eq. 13-15).
+  // Boundary particles: continuity from fluid (Eq. 11), modified DBC pressure (Eq. 13-15); the
+  // density from the pressure with densityFromPressure, and for a moving paddle's particles and
+  // the walls with a moving paddle or structure particle within 2h.
   std::vector<double> pb = p;
+  const auto wall = std::uint8_t(ParticleType::wall), paddle = std::uint8_t(ParticleType::paddle);
   for (std::size_t k = 0; k < n; ++k) {
     if (fluid[k]) continue;
     double dr = 0, drMag = 0, num = 0, numMag = 0, den = 0;
+    bool swept = ps.type[k] == paddle && dot(v[k], v[k]) > 0;
     for (std::size_t j = 0; j < n; ++j) {
-      if (!fluid[j]) continue;
       const V3 rkj = sub(r[k], r[j]);
+      if (!fluid[j]) {
+        if (ps.type[k] == wall && ps.type[j] != wall && dot(v[j], v[j]) > 0 && dot(rkj, rkj) < 4 * h * h)
+          swept = true;
+        continue;
+      }
       const double t = Vol[j] * dot(sub(v[k], v[j]), K.grad(rkj));
       dr += t;
       drMag += std::abs(t);
@@ -267,7 +275,7 @@ RefResult reference(const ParticleStore& ps, const SchemeSettings& s) {
     }
     out.pMag[id] = pScale[k];
     out.p[id] = pb[k];
-    if (s.boundary == BoundaryType::modifiedDBC && s.wallDensityFromPressure) {
+    if (s.boundary == BoundaryType::modifiedDBC && (s.wallDensityFromPressure || swept)) {
       // The wall's density follows its pressure (Tait inverted, not below rho0).
       rho[k] = std::max(rho0, rho0 * std::pow(1 + std::max(pb[k], 0.0) / B, 1 / gam));
       Vol[k] = m[k] / rho[k];
@@ -700,6 +708,60 @@ TEST(InteractionsDiffusion, AntuonoKeepsALinearDensityField) {
     EXPECT_GT(mc, 1e3) << dim << "D";
     EXPECT_LT(an, 1e-9 * mc) << dim << "D: Antuono diffuses a linear field";
   }
+}
+
+// The modified DBC's walls that a paddle moves past, and the paddle's own particles, take their
+// density from their pressure (Eq. 10 inverted, not below rho0); the others keep continuity's.
+// Fluid over a bed beside a paddle, at rest except for the paddle. The walls' density is set
+// off their Tait value, so that a reset shows.
+TEST(InteractionsBoundary, WallsAPaddleMovesPastFollowTheirPressure) {
+  const ScopedThreads oneThread(1);
+  for (int dim : {2, 3})
+    for (double u : {0.0, 0.2}) {
+      SchemeSettings s =
+          settingsFor({dim, KernelType::WendlandC2, ViscosityType::laminar, DensityDiffusionType::none,
+                       BoundaryType::modifiedDBC, PairPrecision::double_});
+      const double dx = s.dx, h = s.h(), m = 1000 * std::pow(dx, dim);
+      const int reach = int(std::ceil(2 * h / dx)) + 1, nx = 6 * reach, ny = dim == 3 ? 3 : 1;
+      ParticleStore ps;
+      std::uint64_t id = 1;
+      for (int k = -reach; k < reach; ++k)
+        for (int j = 0; j < ny; ++j)
+          for (int i = -reach; i < nx; ++i) {
+            const ParticleType t = k < 0   ? ParticleType::wall
+                                   : i < 0 ? ParticleType::paddle
+                                           : ParticleType::fluid;
+            ps.push_back((i + 0.5) * dx, j * dx, (k + 0.5) * dx, real(t == ParticleType::paddle ? u : 0.0), 0,
+                         0, t == ParticleType::fluid ? 1000 : 1003, 0, real(m), id++, t, 0);
+          }
+      auto scheme = Scheme::create(s);
+      scheme->evaluateForces(ps);
+      const TaitEOS eos(1000, s.c0, s.gamma);
+      int reset = 0, kept = 0;
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.type[i] == 0) continue;
+        const double fromP = std::max(1000.0, eos.density(std::max(double(ps.p[i]), 0.0)));
+        // A paddle's particle, or a wall within 2h of one.
+        bool swept = ps.type[i] == std::uint8_t(ParticleType::paddle);
+        for (std::size_t j = 0; j < ps.size() && !swept; ++j)
+          swept = ps.type[j] == std::uint8_t(ParticleType::paddle) && std::pow(ps.x[i] - ps.x[j], 2) +
+                                                                              std::pow(ps.y[i] - ps.y[j], 2) +
+                                                                              std::pow(ps.z[i] - ps.z[j], 2) <
+                                                                          4 * h * h;
+        swept = swept && u > 0;
+        if (swept) {
+          ++reset;
+          EXPECT_NEAR(ps.rho[i], fromP, 1e-9) << dim << "D x " << ps.x[i] << " z " << ps.z[i];
+        } else {
+          ++kept;
+          EXPECT_EQ(ps.rho[i], real(1003)) << dim << "D u " << u << " x " << ps.x[i] << " z " << ps.z[i];
+        }
+      }
+      EXPECT_GT(kept, 0);
+      if (u > 0) {
+        EXPECT_GT(reset, 0);
+      }
+    }
 }
 
 // A pair of fluid particles, no gravity: m_i a_i + m_j a_j = 0 (Eq. 12 is antisymmetric) to round-off.
