@@ -221,7 +221,7 @@ def main():
     t, F, E = simulate(H=a.H, T=a.T, d=a.d, a=a.a, h=a.h, width=a.width, length=a.length, centre=(xc, None),
                        sponge=a.sponge, end=a.end, gauges=[(x, y) for _, _, x, y in pts] + gauges +
                        [(x, y - yc + a.width / 2) for x, y, _ in probes])
-    print("linear theory of the basin: %g m wide, h = %g m, H = %g m, T = %g s; MacCamy & Fuchs F0 = %.3f N"
+    print("linear theory of the basin: %g m wide, solved on a %g m grid, H = %g m, T = %g s; MacCamy & Fuchs F0 = %.3f N"
           % (a.width, a.h, a.H, a.T, F0))
     print("  period [s]    theory/F0" + ("    run/F0   run/theory" if run else "") +
           ("   (first harmonic)" if a.harmonic else "   (half the range)"))
