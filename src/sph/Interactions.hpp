@@ -357,8 +357,8 @@ class Interactions final : public ForceModel {
           // every earlier impact. Always so for a paddle's particles and for the walls a
           // paddle or structure moves past: the fluid that the body pushes out of their
           // support reads as expansion, held at rho0, and its return as compression, so
-          // continuity alone ratchets them up (1000 -> 1037 kg/m^3 in one stroke in front of
-          // a paddle; docs/boundaries.md).
+          // continuity alone ratchets them up (h = 2.5 dx: 1000 -> 1037 kg/m^3 in one stroke
+          // in front of a paddle; docs/boundaries.md).
           if (resetDensity || swept[i])
             rhoW[i] = real(std::max(eos.rho0, eos.density(std::max(double(pw[i]), 0.0))));
         }

@@ -4,7 +4,8 @@
 # with side walls and no cylinder, dx 0.05, 3 s (two and a half strokes). A wall particle's
 # continuity counts its fluid neighbours only, so the bed and side walls in front of the paddle
 # read the water it pushes away as expansion (held at rho0) and its return as compression; before
-# they took their density from their pressure they rose 33 kg/m^3 in three strokes (3 layers).
+# they took their density from their pressure they rose 35 kg/m^3 in three strokes (this case
+# with the reset taken out: 35.25; with it: 1.66).
 # Checks, over the walls within 0.1-0.35 m of x = 0 and below z = 0.4 m, the largest rise of a
 # particle's density over its start: within 5 kg/m^3 (its Tait pressure, c0^2 drho = 2 450 Pa, in
 # the (1 - beta) share of Eq. 13 is then at most 15 % of the bed's hydrostatic 4 900 Pa); and no
