@@ -96,6 +96,26 @@ for obj in ("surfaceElevation", "meanLevel"):
             if x == 6.6:
                 L = 2 * np.pi / 3.0675  # the wavelength at d = 0.5 m, T = 1.2 s (formulas.md (a))
                 print("  loss from x = %g to %g m: %.1f %% of the height, %.2f %% per wavelength" % (x0, x, 100 * (1 - a / a0), 100 * (1 - (a / a0) ** (L / (x - x0)))))
+    if obj == "surfaceElevation" and t1 >= 20:
+        # celerity: the first harmonic's phase against x over 1-8 m, 13.8-20 s (the train's front
+        # past 8 m, no return from the sponge), as a wavenumber, against linear theory's and
+        # Stokes's third order (Fenton 1985, the first definition: c / c0 = 1 + (ka)^2 C2 / C0,
+        # C0 = sqrt(tanh kd), C2 = (2 + 7 S^2) / (4 (1 - S)^2), S = sech 2kd)
+        w, k0, d = 2 * np.pi / T, 3.0675, 0.5
+        s = (e[:, 0] >= 13.8) & (e[:, 0] <= 20)
+        A = np.column_stack([np.cos(w * e[s, 0]), np.sin(w * e[s, 0]), np.ones(s.sum())])
+        xs, ph, am = [], [], []
+        for g, (x, _) in enumerate(pts):
+            if x <= 8:
+                c = np.linalg.lstsq(A, e[s, 1 + g], rcond=None)[0]
+                xs.append(x); ph.append(np.arctan2(c[1], c[0])); am.append(np.hypot(c[0], c[1]))
+        # the gauges lie 1 m apart, about half a wavelength: unwrap about linear theory's phase
+        xs = np.array(xs)
+        k = k0 + np.polyfit(xs, np.unwrap(np.array(ph) - k0 * xs), 1)[0]
+        ka = k0 * np.mean(am)
+        S = 1 / np.cosh(2 * k0 * d)
+        c3 = 1 + ka**2 * (2 + 7 * S**2) / (4 * (1 - S) ** 2) / np.sqrt(np.tanh(k0 * d))
+        print("  celerity over x = 1-8 m, 13.8-20 s: k = %.4f 1/m, c / c_linear = %.4f (Stokes third order at the mean height: %.4f)" % (k, k0 / k, c3))
 P
 $PY "$checks/emptyBasin.py" . --H 0.06 --window 9 13 --axis 6.6 "$yc"
 $PY "$checks/incidentKinematics.py" . --H 0.06 --gauge 5 --level meanLevel --probes probes --window 9 13

@@ -307,6 +307,8 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # session 27). cylinderMinWall=M: setupDict's minWallDistance M (label -mwM): at h = 2.5 dx the
   # fluid laid 0.75-0.95 dx from the cylinder's particles lets fluid into it (session 29).
   # cylinderDelta=D: the Fourtakas coefficient D instead of 0.1 (label -deltaD; session 28).
+  # cylinderMaxDt=S: controlDict's maxDeltaT S s instead of 0.001 (label -maxDtS): at h = 2.5 dx
+  # the cap, not the CFL, sets the step (session 33).
   # cylinderFluidLayers=N: the fluid within N dx of the cylinder laid in rings about it
   # (setupDict's fluidLayers, docs/geometry.md), not the lattice cut by its face (label -fluidLayersN).
   # cylinderRelax=lattice: no relaxed start beside the cylinder (label -lattice: the tutorial
@@ -339,6 +341,10 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   if [ -n "${cylinderDelta:-}" ]; then
     [[ "$cylinderDelta" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderDelta: a positive number, not '$cylinderDelta'" >&2; return 1; }
     ops+=("setDelta $cylinderDelta")
+  fi
+  if [ -n "${cylinderMaxDt:-}" ]; then
+    [[ "$cylinderMaxDt" =~ ^0?\.[0-9]+$ ]] || { echo "cylinderMaxDt: a time step in s below 1, not '$cylinderMaxDt'" >&2; return 1; }
+    ops+=("setKey system/controlDict maxDeltaT $cylinderMaxDt")
   fi
   if [ -n "${cylinderFluidLayers:-}" ]; then
     [[ "$cylinderFluidLayers" =~ ^[1-6]$ ]] || { echo "cylinderFluidLayers: 1 to 6, not '$cylinderFluidLayers'" >&2; return 1; }
@@ -374,6 +380,7 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [ -z "${cylinderHCoef:-}" ] || label=$label-h$cylinderHCoef
     [ -z "${cylinderMinWall:-}" ] || label=$label-mw$cylinderMinWall
     [ -z "${cylinderDelta:-}" ] || label=$label-delta$cylinderDelta
+    [ -z "${cylinderMaxDt:-}" ] || label=$label-maxDt$cylinderMaxDt
     [ -z "${cylinderFluidLayers:-}" ] || label=$label-fluidLayers$cylinderFluidLayers
     case "${cylinderRelax:-}" in "") ;; lattice) label=$label-lattice ;; *) label=$label-relax$cylinderRelax ;; esac
     [ "${cylinderEmpty:-}" = yes ] && label=$label-noCylinder
@@ -518,6 +525,7 @@ studyRuns() {
   cylinderPrecision=double cylinderSides=periodic cylinderCases 0.05 0.4 A
   cylinderHCoef=2.5 cylinderCases 0.05 0.4 A
   cylinderHCoef=2.5 cylinderMinWall=0.95 cylinderDelta=0.02 cylinderCases 0.05 0.4 A
+  cylinderHCoef=2.5 cylinderMinWall=0.95 cylinderDelta=0.02 cylinderMaxDt=0.002 cylinderCases 0.05 0.4 A
   cylinderFluidLayers=3 cylinderCases 0.05 0.4 A
   cylinderRelax=lattice cylinderCases 0.05 0.4 A
   cylinderHalf 0.05 0.4 paper A
