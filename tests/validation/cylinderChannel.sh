@@ -8,7 +8,8 @@
 # window 6-9.6 s: after the ramped train has reached the cylinder and before its reflection can
 # come back from the paddle. With the cylinder centred, the side walls are the symmetry planes of
 # a row of cylinders 1.5 m apart, so no transverse mode is excited below 2 pi / 1.5 m^-1 > k.
-#   [delta=D] [hCoef=C] [layers=N] [models='E; ...'] [height=H] [relax=lattice]
+#   [delta=D] [hCoef=C] [layers=N] [models='E; ...'] [height=H] [relax=lattice] [maxDt=S]
+#   [minWall=M] [cfl=C]
 #     tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
 # Prints linearBasin.py's tables: the force per period and over the window, the gauges, probes;
 # then the force of the pressure over the face (cylinderPressure). delta=D: the delta-SPH
@@ -20,12 +21,15 @@
 # height=H: the wave maker's target height instead of case A's 6 cm; the theory stays case A's
 # (compare with --phase's figures, which are taken against the height that arrives).
 # relax=lattice: no relaxed start beside the cylinder (the tutorial's since session 30), as every
-# run of this script documented before then.
+# run of this script documented before then. maxDt=S: controlDict's maxDeltaT S s instead of the
+# tutorial's 0.001 (at h = 2.5 dx that cap sets the step); minWall=M: setupDict's minWallDistance M
+# (fluid laid M dx from every boundary particle, docs/geometry.md); cfl=C: cflNumber C instead of
+# the tutorial's 0.2 (the full basin's runs in bin/validate take 0.4).
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$1 dx=$2 walls=${3:-paper}
 case "$walls" in paper | dfp | ghost) ;; *) echo "cylinderChannel.sh: walls '$walls': expected paper, dfp or ghost" >&2; exit 1 ;; esac
-for v in delta hCoef height; do  # checked before DIR is replaced
+for v in delta hCoef height maxDt minWall cfl; do  # checked before DIR is replaced
   val=${!v:-}
   [ -z "$val" ] || [[ "$val" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderChannel.sh: $v '$val': expected a positive number" >&2; exit 1; }
 done
@@ -63,6 +67,18 @@ fi
 if [ -n "${height:-}" ]; then
   sed -i "s/^\(        height  *\)[0-9.]*;/\1$height;/" constant/waveProperties
   grep -q "^        height  *$height;" constant/waveProperties || { echo "cylinderChannel.sh: no height entry to set" >&2; exit 1; }
+fi
+if [ -n "${cfl:-}" ]; then
+  sed -i "s/^    cflNumber  *0.2;/    cflNumber   $cfl;/" constant/sphProperties
+  grep -q "^    cflNumber  *$cfl;" constant/sphProperties || { echo "cylinderChannel.sh: no cflNumber 0.2 entry to set" >&2; exit 1; }
+fi
+if [ -n "${maxDt:-}" ]; then
+  sed -i "s/^maxDeltaT .*/maxDeltaT       $maxDt;/" $c
+  grep -q "^maxDeltaT  *$maxDt;" $c || { echo "cylinderChannel.sh: no maxDeltaT entry to set" >&2; exit 1; }
+fi
+if [ -n "${minWall:-}" ]; then
+  sed -i "s/^depth .*/&\nminWallDistance $minWall;/" $f
+  grep -q "^minWallDistance $minWall;" $f || { echo "cylinderChannel.sh: no depth entry in $f" >&2; exit 1; }
 fi
 if [ -n "${models:-}" ]; then
   printf '%s\n' "$models" >> constant/sphProperties
