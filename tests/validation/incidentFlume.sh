@@ -10,7 +10,8 @@
 # Prints the first harmonic of eta per period at each gauge over H/2, the mean at the axis over
 # the cylinder's window 9-13 s (emptyBasin.py), and the kinematics at x = 6 m per the volume
 # gauge's eta (incidentKinematics.py); with endTime >= 20 s also the wave's celerity over 1-8 m.
-# hCoef=C: h = C dx, with ceil(2C) wall layers and a paddle as thick (the kernel's support); absorption=no: the paddle's active absorption off; models:
+# hCoef=C: h = C dx, with ceil(2C) wall layers and a paddle as thick (the kernel's support);
+# absorption=no: the paddle's active absorption off; models:
 # entries appended to constant/sphProperties (e.g. 'shifting fickian;'); dim=2: the same case in
 # the x-z plane (2D kernel, no y), to tell what is 3D's from what is the scheme's; width: the
 # flume's width in m (default 0.4; whole spacings, at least 4); length: the flume's length in m
