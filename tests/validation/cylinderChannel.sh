@@ -22,7 +22,7 @@
 # (compare with --phase's figures, which are taken against the height that arrives).
 # relax=lattice: no relaxed start beside the cylinder (the tutorial's since session 30), as every
 # run of this script documented before then. maxDt=S: controlDict's maxDeltaT S s instead of the
-# tutorial's 0.001 (at h = 2.5 dx that cap sets the step); minWall=M: setupDict's minWallDistance M
+# tutorial's 0.001 (at h = 2.5 dx and cfl=0.4 that cap sets the step); minWall=M: minWallDistance M
 # (fluid laid M dx from every boundary particle, docs/geometry.md); cfl=C: cflNumber C instead of
 # the tutorial's 0.2 (the full basin's runs in bin/validate take 0.4).
 set -eu
