@@ -21,6 +21,7 @@ from scipy.special import h1vp, hankel1, jv, jvp
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "regression", "checks"))
 from records import latest  # noqa: E402
+from regularWaves import wavenumber  # noqa: E402
 
 
 def main():
@@ -35,15 +36,15 @@ def main():
     ap.add_argument("--d", type=float, default=0.5)
     o = ap.parse_args()
     rho, g, w = 1000.0, 9.81, 2 * np.pi / o.T
-    k = 1.0
-    for _ in range(200):  # linear dispersion, w^2 = g k tanh(k d)
-        k = w * w / (g * np.tanh(k * o.d))
+    k = wavenumber(o.T, o.d)
     A = jvp(1, k * o.a) / h1vp(1, k * o.a)
 
     def theory(R):  # |F_x| of linear diffraction's pressure on the ring r = R, bed to still level
         return rho * g * o.H / 2 * np.tanh(k * o.d) / k * 2 * np.pi * R * abs(jv(1, k * R) - A * hankel1(1, k * R))
 
     case = o.case
+    if not os.path.isdir(case) or latest(case, "cylinder", "force.dat") is None:
+        sys.exit("cylinderRings: %s: not a finished cylinder case (no postProcessing/cylinder/*/force.dat)" % case)
     folders = sorted((f for f in os.listdir(case) if os.path.exists(os.path.join(case, f, "particles.h5"))), key=float)
     times = np.array([float(f) for f in folders if o.window[0] - 1e-9 <= float(f) <= o.window[1] + 1e-9])
     if len(times) < 5:

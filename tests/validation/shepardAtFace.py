@@ -1,15 +1,20 @@
 #!/usr/bin/env python3
 """How far a Shepard sum over the fluid's half support at the cylinder's face (as
 surfacePressureForces takes it) moves linear diffraction's in-line pressure mode from its value
-at the face: MacCamy & Fuchs's m = 1 mode, case A (a = 0.23 m, k = 3.0675 1/m, d = 0.5 m), the
+at the face: MacCamy & Fuchs's m = 1 mode, case A (a = 0.23 m, T = 1.2 s, d = 0.5 m), the
 Wendland C2 kernel on a grid over the support, fluid where r > a and below the still level
 (docs/validation.md, session 33).
   shepardAtFace.py [--dx 0.05] [--hcoef 1.5 2.5]
 """
 import argparse
+import os
+import sys
 
 import numpy as np
 from scipy.special import h1vp, hankel1, jv, jvp
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "regression", "checks"))
+from regularWaves import wavenumber  # noqa: E402
 
 
 def main():
@@ -17,7 +22,8 @@ def main():
     ap.add_argument("--dx", type=float, default=0.05)
     ap.add_argument("--hcoef", type=float, nargs="+", default=(1.5, 2.5))
     o = ap.parse_args()
-    k, a, d = 3.0675, 0.23, 0.5
+    a, d = 0.23, 0.5
+    k = wavenumber(1.2, d)
     A = jvp(1, k * a) / h1vp(1, k * a)
 
     def mode(r, th, z):
