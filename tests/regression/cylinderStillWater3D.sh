@@ -1,22 +1,23 @@
 #!/bin/bash
 # Still water round verticalCylinder3D's pile (the tutorial's scheme and cylinder, through the
-# bed) in a 1.2 m x 1.2 m tank with no paddle, dx 0.05, 1 s. Two runs (docs/validation.md, session 29):
+# bed) in a 1.2 m x 1.2 m tank with no paddle, dx 0.05, 1 s. Three runs (docs/validation.md, session 29):
 # - h = 2.5 dx (a/h = 1.84, 5 layers as the support needs): with fluid laid down to 0.75 dx from
 #   the cylinder's particles (the default before session 29) still water entered the cylinder
 #   (1 to 5 particles inside r < a by 1 s); setupCase's default minWallDistance is now h/2 up to
 #   0.95 dx. Check: no fluid inside r < a in any time folder, none lost. (`minWall=0.75`: the old
 #   distance.)
-# - h = 1.5 dx (the tutorial's) with `fluidLayers 3;` on the cylinder: the lattice cut by the
+# - h = 1.5 dx (the tutorial's until session 33) with `fluidLayers 3;` on the cylinder: the lattice cut by the
 #   curved face drives the water beside it up the face (mean vertical speed within 0.07 m of it
 #   0.10-0.13 m/s in a 2 m tank, 1-2 s); rings of fluid about it do not (-0.02 ... 0.00 m/s).
 #   Check: that mean below 0.03 m/s in magnitude at 0.5 and 1 s, no fluid inside r < a.
 #   (`layers=0`: the lattice, which fails it.)
-# - h = 1.5 dx with `relaxFluid { band 0.3; }` on the cylinder (session 30): the fluid within
-#   0.3 m of the face relaxed before the run (FluidRelaxation.hpp). Check: as the rings, |mean v_z|
-#   <= 0.03 m/s (measured +0.006 ... +0.011; +0.002 ... +0.005 with the top 2h held on the lattice,
-#   before session 31). (`relax=`: the lattice, +0.11 ... +0.12, fails it;
-#   `only=1`: this run alone; `relaxHCoef=2.5`: it at h = 2.5 dx, +0.001 ... +0.004 measured,
-#   +0.016 ... +0.024 with the top 2h held, +0.106 from the lattice.)
+# - h = 2.5 dx (the tutorial's) with `relaxFluid { band 0.3; }` on the cylinder (session 30): the
+#   fluid within 0.3 m of the face relaxed before the run (FluidRelaxation.hpp). Check: as the
+#   rings, |mean v_z| <= 0.03 m/s (measured +0.003 / +0.006 at 0.5 / 1 s with the tutorial's delta
+#   0.02; +0.001 ... +0.004 with delta 0.1, +0.016 ... +0.024 with the top 2h held before session
+#   31, +0.106 from the lattice). (`relax=`: the lattice, which fails it; `only=1`: this run
+#   alone; `relaxHCoef=1.5`: it at h = 1.5 dx, +0.005 / +0.008 measured, +0.11 ... +0.12 from the
+#   lattice.)
 . "$(dirname "$0")/common.sh.inc"
 run() {  # NAME HCOEF WALLLAYERS FLUIDLAYERS [RELAXFLUID]
   freshCase "cylinderStillWater3D/$1" verticalCylinder3D
@@ -80,7 +81,7 @@ P
 }
 [ -n "${only:-}" ] || { run h2.5 2.5 5 0; check h2.5 ""; }
 [ -n "${only:-}" ] || { run h1.5-fluidLayers 1.5 3 "${layers:-3}"; check h1.5-fluidLayers 0.03; }
-rh=${relaxHCoef:-1.5}  # relaxHCoef=2.5: that run at h = 2.5 dx (walls as thick as the support 2h)
+rh=${relaxHCoef:-2.5}  # relaxHCoef=1.5: that run at h = 1.5 dx (walls as thick as the support 2h)
 [[ "$rh" =~ ^[0-9]*\.?[0-9]+$ ]] || fail "relaxHCoef: a number, not '$rh'"
 run "h$rh-relaxed" "$rh" "$(awk -v c="$rh" 'BEGIN { n = int(2 * c); print (n < 2 * c ? n + 1 : n) }')" 0 "${relax-band 0.3; iterations 300;}"
 check "h$rh-relaxed" 0.03

@@ -5,7 +5,8 @@
 # continuity counts its fluid neighbours only, so the bed and side walls in front of the paddle
 # read the water it pushes away as expansion (held at rho0) and its return as compression; before
 # they took their density from their pressure they rose 35 kg/m^3 in three strokes (this case
-# with the reset taken out: 35.25; with it: 1.66).
+# with the reset taken out: 35.25; with it: 1.66, at h = 1.5 dx, the tutorial's until session 33;
+# 0.66 at its 2.5 dx now).
 # Checks, over the walls within 0.1-0.35 m of x = 0 and below z = 0.4 m, the largest rise of a
 # particle's density over its start: within 5 kg/m^3 (its Tait pressure, c0^2 drho = 2 450 Pa, in
 # the (1 - beta) share of Eq. 13 is then at most 15 % of the bed's hydrostatic 4 900 Pa); and no
@@ -19,13 +20,13 @@ f = sys.argv[1]
 s = open(f).read()
 a, b = s.index("    cylinder  "), s.index("    water")
 s = s[:a] + s[b:]  # no cylinder
-for old, new in [("(12.1  5.1  1.5)", "(3.1 0.6 1.5)"), ("(12 5 0.8)", "(3 0.5 0.8)"), ("(0.2 5 0.8)", "(0.2 0.5 0.8)"),
+for old, new in [("(12.1 5.3 1.5)", "(3.1 0.8 1.5)"), ("(12 5 0.8)", "(3 0.5 0.8)"), ("(0.2 5 0.8)", "(0.2 0.5 0.8)"),
                  ("(12 5 $depth)", "(3 0.5 $depth)")]:
     assert s.count(old) == 1, old
     s = s.replace(old, new)
 open(f, "w").write(s)
 P
-grep -v '^ *//' $f | grep -q cylinder && fail "the cylinder entry is still in $f"
+sed 's|//.*||' $f | grep -q cylinder && fail "the cylinder entry is still in $f"
 sed -i 's/x0              9;/x0              2;/; s/length          3;/length          1;/' constant/waveProperties
 grep -q "x0              2;" constant/waveProperties || fail "the sponge's edits did not apply"
 $PY - system/controlDict <<'P'

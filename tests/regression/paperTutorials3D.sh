@@ -6,8 +6,8 @@
 . "$(dirname "$0")/common.sh.inc"
 freshCase verticalCylinder3D verticalCylinder3D
 setupCase -dry-run > log.dry
-# 938 at dx 0.05, through the bed's layers (802 standing on the bed)
-grep -Eq "cylinder +structure +9[0-9]{2} particles" log.dry || fail "no cylinder through the bed: $(cat log.dry)"
+# 1 438 at dx 0.05, through the bed's 5 layers
+grep -Eq "cylinder +structure +14[0-9]{2} particles" log.dry || fail "no cylinder through the bed: $(cat log.dry)"
 grep -q "paddle_19 " log.dry || fail "not 20 plates across the 5 m basin"
 setKey system/setupDict dx 0.1
 setKey system/controlDict endTime 0.1

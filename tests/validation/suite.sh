@@ -47,10 +47,13 @@ setModels() {
 
 # setWindow FROM TO: the regular waves' analysis window (the tutorial's reflection and gauges, 10-20 s).
 setWindow() { sed -i "s/window          (10 20);/window          ($1 $2);/" system/controlDict; }
-# setCfl CFL: the tutorial's cflNumber 0.2 replaced. setWalls dfp: the modified DBC with
+# setCfl CFL: the tutorial's cflNumber replaced. setWalls dfp: the modified DBC with
 # densityFromPressure yes (the column beside a vertical wall free, docs/departures.md); ghost:
 # ghostNodeDBC (docs/boundaries.md); paper: as is.
-setCfl() { sed -i "s/^    cflNumber  *0.2;/    cflNumber   $1;/" constant/sphProperties; }
+setCfl() {
+  sed -i "s/^\(    cflNumber  *\)[0-9.]*;/\1$1;/" constant/sphProperties
+  grep -q "^    cflNumber  *$1;" constant/sphProperties || { echo "setCfl: no cflNumber in constant/sphProperties" >&2; return 1; }
+}
 # setViscosity laminar|artificial: the laminar term of Eq. 12 (nu of physicalProperties), or
 # Monaghan's artificial viscosity with alpha 0.01, in place of the tutorial's.
 setViscosity() {
@@ -69,30 +72,14 @@ setCylinderOnBed() {  # the cylinder standing on the bed (point1 at z = 0), the 
 # are those the walls make, so linear theory is the same; the walls' own effects go.
 setPeriodicSides() {
   local f=system/setupDict
-  sed -i 's/^    min (-0.1 -0.1 -0.1);/    min (-0.1 0 -0.1);/; s/^    max (12.1  5.1  1.5);/    max (12.1 5 1.5);/' $f
+  sed -i '/^domain/,/^}/{s/^\(    min ([-0-9.]*\) [-0-9.]*/\1 0/; s/^\(    max ([0-9.]*\) [0-9.]*/\1 5/}' $f
   sed -i '0,/^        open    (zMax);/s//        open    (yMin yMax zMax);/' $f
-  grep -q "max (12.1 5 1.5);" $f && grep -q "open    (yMin yMax zMax);" $f ||
+  grep -q "^    max ([0-9.]* 5 [0-9.]*);" $f && grep -q "open    (yMin yMax zMax);" $f ||
     { echo "setPeriodicSides: the basin's domain or walls were not found in $f" >&2; return 1; }
   echo "periodic        (y);" >> constant/sphProperties
 }
-# setCylinderHCoef C: h = C dx in the cylinder basin, with walls, paddle and cylinder ceil(2C)
-# layers thick (the kernel's support) and the domain grown to hold them; the paddle's front stays
-# at x = 0.2 m and the back wall 0.05 m behind it.
-setCylinderHCoef() {
-  local f=system/setupDict n dx pmin bmin dmin g
-  dx=$(sed -n 's/^dx  *\([0-9.]*\);.*/\1/p' $f)
-  read -r n pmin bmin dmin g < <(awk -v c="$1" -v dx="$dx" 'BEGIN { n = int(2 * c); if (n < 2 * c) n++
-    p = 0.2 - n * dx; b = p - 0.05; g = (n + 1) * dx
-    printf "%d %.6g %.6g %.6g %.6g\n", n, p, b, b - g, g }')
-  sed -i "s/^hCoef  *[0-9.]*;/hCoef           $1;/" constant/sphProperties
-  sed -i "s/^depth .*/&\nwallLayout { layers $n; }/" $f
-  sed -i "s/^    min (-0.1 -0.1 -0.1);/    min ($dmin -$g -$g);/; s/^    max (12.1  5.1  1.5);/    max (12.1 $(awk -v g="$g" 'BEGIN { print 5 + g }') 1.5);/" $f
-  sed -i "s/^        min     (0 0 0);/        min     ($bmin 0 0);/; s/^        min     (0.05 0 0);/        min     ($pmin 0 0);/" $f
-  sed -i "s/^\(        point1  *\)(6.6 2.5 -0.15);/\1(6.6 2.5 -$g);/" $f
-  grep -q "^hCoef  *$1;" constant/sphProperties && grep -q "layers $n;" $f && grep -q "min ($dmin -$g -$g);" $f &&
-    grep -q "min     ($bmin 0 0);" $f && grep -q "min     ($pmin 0 0);" $f && grep -q "(6.6 2.5 -$g)" $f ||
-    { echo "setCylinderHCoef: the basin's hCoef, domain, walls, paddle or cylinder were not found" >&2; return 1; }
-}
+# setCylinderLayers, setCylinderHCoef: the basin's wall layers and h (cylinderBasin.sh.inc)
+. "$(dirname "${BASH_SOURCE[0]}")/cylinderBasin.sh.inc"
 # setMinWallDistance M: fluid kept M dx from every boundary particle (setupDict, docs/geometry.md)
 setMinWallDistance() {
   sed -i "s/^depth .*/&\nminWallDistance $1;/" system/setupDict
@@ -162,7 +149,10 @@ run() {
     cp -r "$root/tutorials/$tut" "$dir/case"
     cd "$dir/case" || exit 1
     local op
-    for op in "$@"; do eval "$op"; done
+    for op in "$@"; do
+      eval "$op" || { echo "validate: $name/$label: the edit '$op' failed; nothing run" >&2; suiteFailed=1; return 1; }
+    done
+    [ -z "${suiteEditsOnly:-}" ] || return 1  # tests/regression/validationEdits.sh: the edits only
     echo "validate: $name/$label ($(date +%H:%M:%S))"
     setupCase > log.setupCase 2>&1 || { tail -3 log.setupCase; suiteFailed=1; }
   fi
@@ -286,7 +276,7 @@ cylinderCase() {
 }
 
 cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and moment within 10 %) and
-  # B (10 cm), cflNumber CFL (the tutorial's 0.2 leaves the label as it was). cylinderVisc=artificial
+  # B (10 cm), cflNumber CFL (0.2 leaves the label as it was; the tutorial's is 0.4). cylinderVisc=artificial
   # before it: Monaghan's alpha 0.01 instead of the tutorial's laminar viscosity (the tutorial's
   # until session 13, so the runs before then are the -artificial ones). cylinderFoot=onBed: the
   # cylinder standing on the bed instead of through it (the tutorial's until session 14: every
@@ -302,13 +292,17 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # flume float round-off seeds a transverse particle noise that takes the wave's height
   # (docs/validation.md, session 26). cylinderSides=periodic: the basin periodic across y instead
   # of its side walls (label -periodic; setPeriodicSides). cylinderHCoef=C: h = C dx instead of the
-  # tutorial's 1.5 dx, with walls as thick as the support (label -hC; setCylinderHCoef): in the 2D
+  # tutorial's 2.5 dx, with walls as thick as the support (label -hC; setCylinderHCoef): in the 2D
   # flume the wave's loss per wavelength depends on h/dx far more than on dx (docs/validation.md,
-  # session 27). cylinderMinWall=M: setupDict's minWallDistance M (label -mwM): at h = 2.5 dx the
+  # session 27). cylinderLayers=N: N wall layers instead of the support's (label -layersN).
+  # cylinderMinWall=M: setupDict's minWallDistance M (label -mwM): at h = 2.5 dx the
   # fluid laid 0.75-0.95 dx from the cylinder's particles lets fluid into it (session 29).
-  # cylinderDelta=D: the Fourtakas coefficient D instead of 0.1 (label -deltaD; session 28).
-  # cylinderMaxDt=S: controlDict's maxDeltaT S s instead of 0.001 (label -maxDtS): at h = 2.5 dx
+  # cylinderDelta=D: the Fourtakas coefficient D instead of 0.02 (label -deltaD; session 28).
+  # cylinderMaxDt=S: controlDict's maxDeltaT S s instead of 0.002 (label -maxDtS): at h = 2.5 dx
   # the cap, not the CFL, sets the step (session 33).
+  # Until session 33 the tutorial was h = 1.5 dx, 2 wall layers, delta 0.1 and maxDeltaT 0.001 s:
+  # a run labelled before session 34 is the one labelled now with -h1.5-layers2-delta0.1-maxDt0.001
+  # inserted before its other options (the domain box aside: no fluid left it).
   # cylinderFluidLayers=N: the fluid within N dx of the cylinder laid in rings about it
   # (setupDict's fluidLayers, docs/geometry.md), not the lattice cut by its face (label -fluidLayersN).
   # cylinderRelax=lattice: no relaxed start beside the cylinder (label -lattice: the tutorial
@@ -332,7 +326,11 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   [ "${cylinderPrecision:-single}" = single ] || ops+=("echo 'precision $cylinderPrecision;' >> constant/sphProperties")
   if [ -n "${cylinderHCoef:-}" ]; then
     [[ "$cylinderHCoef" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderHCoef: a positive number, not '$cylinderHCoef'" >&2; return 1; }
-    ops+=("setCylinderHCoef $cylinderHCoef")
+    ops+=("setCylinderHCoef $cylinderHCoef ${cylinderLayers:-}")
+  fi
+  if [ -n "${cylinderLayers:-}" ]; then
+    [[ "$cylinderLayers" =~ ^[1-9]$ ]] || { echo "cylinderLayers: 1 to 9 wall layers, not '$cylinderLayers'" >&2; return 1; }
+    [ -n "${cylinderHCoef:-}" ] || ops+=("setCylinderLayers $cylinderLayers")
   fi
   if [ -n "${cylinderMinWall:-}" ]; then
     [[ "$cylinderMinWall" =~ ^0?\.[0-9]+$ ]] || { echo "cylinderMinWall: a fraction of dx, not '$cylinderMinWall'" >&2; return 1; }
@@ -363,7 +361,7 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     *) echo "cylinderSides: walls or periodic, not '$cylinderSides'" >&2; return 1 ;;
   esac
   if [ "${cylinderEmpty:-}" = yes ]; then
-    ops+=("perl -0pi -e 's/    cylinder[^\\n]*\\n    \\{.*?\\n    \\}\\n//s' system/setupDict"
+    ops+=("perl -0pi -e 's/    cylinder[^\\n]*\\n    \\{.*?\\n    \\}[^\\n]*\\n//s' system/setupDict"
       "perl -0pi -e 's/    (cylinder|cylinderPressure|facePressure) [^\\n]*\\n    \\{.*?\\n    \\}\\n//sg' system/controlDict"
       "sed -i 's/^\\(        gauges          ((4 2.5)\\)/\\1 (6.6 2.5)/' system/controlDict")
   fi
@@ -378,6 +376,7 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
     [ "${cylinderPrecision:-single}" = single ] || label=$label-$cylinderPrecision
     [ "${cylinderSides:-walls}" = walls ] || label=$label-periodic
     [ -z "${cylinderHCoef:-}" ] || label=$label-h$cylinderHCoef
+    [ -z "${cylinderLayers:-}" ] || label=$label-layers$cylinderLayers
     [ -z "${cylinderMinWall:-}" ] || label=$label-mw$cylinderMinWall
     [ -z "${cylinderDelta:-}" ] || label=$label-delta$cylinderDelta
     [ -z "${cylinderMaxDt:-}" ] || label=$label-maxDt$cylinderMaxDt
@@ -430,8 +429,9 @@ cylinderHalf() {  # DX CFL WALL CASE...: the cylinder at a finer DX for case A's
     [ "${cylinderVisc:-artificial}" = artificial ] || label=$label-$cylinderVisc
     [ "${cylinderFoot:-onBed}" = onBed ] || label=$label-$cylinderFoot
     run verticalCylinder3D-half "$label" verticalCylinder3D "setKey $f dx $dx" \
-      "sed -i 's/(12.1  5.1  1.5)/(12.1  2.6  1.5)/; s/(12 5 0.8)/(12 2.5 0.8)/; s/(0.2 5 0.8)/(0.2 2.5 0.8)/' $f" \
+      "sed -i 's/(12.1 5.3 1.5)/(12.1 2.8 1.5)/; s/(12 5 0.8)/(12 2.5 0.8)/; s/(0.2 5 0.8)/(0.2 2.5 0.8)/' $f" \
       "sed -i 's/(12 5 \$depth)/(12 2.5 \$depth)/' $f" "sed -i 's/ 2.5) (/ 2.4) (/g' system/controlDict" \
+      "grep -q '(12.1 2.8 1.5)' $f && grep -q '(0.2 2.5 0.8)' $f && grep -q '(12 2.5 \$depth)' $f" \
       "perl -0pi -e 's/(geometry\n\{\n)(.*?)(    cylinder[^\n]*\n    \{.*?\n    \}\n)/\$1\$3\$2/s' $f" \
       "setKey system/controlDict endTime 13" "sed -i 's/^\(        height  *\)[0-9.]*;/\1$H;/' constant/waveProperties" \
       "setCfl $cfl" "setWalls $wall" "setViscosity ${cylinderVisc:-artificial}" "${foot[@]}" || continue
@@ -523,9 +523,9 @@ studyRuns() {
   cylinderPrecision=double cylinderCases 0.05 0.4 A
   cylinderPrecision=double cylinderEmpty=yes cylinderCases 0.05 0.4 A
   cylinderPrecision=double cylinderSides=periodic cylinderCases 0.05 0.4 A
-  cylinderHCoef=2.5 cylinderCases 0.05 0.4 A
-  cylinderHCoef=2.5 cylinderMinWall=0.95 cylinderDelta=0.02 cylinderCases 0.05 0.4 A
-  cylinderHCoef=2.5 cylinderMinWall=0.95 cylinderDelta=0.02 cylinderMaxDt=0.002 cylinderCases 0.05 0.4 A
+  cylinderHCoef=1.5 cylinderLayers=2 cylinderDelta=0.1 cylinderMaxDt=0.001 cylinderCases 0.05 0.4 A B  # until session 33
+  cylinderDelta=0.1 cylinderCases 0.05 0.4 A
+  cylinderMaxDt=0.001 cylinderCases 0.05 0.4 A  # the step's share of the result
   cylinderFluidLayers=3 cylinderCases 0.05 0.4 A
   cylinderRelax=lattice cylinderCases 0.05 0.4 A
   cylinderHalf 0.05 0.4 paper A
