@@ -13,18 +13,20 @@
 #     tests/validation/cylinderChannel.sh DIR DX [paper|dfp|ghost]
 # Prints linearBasin.py's tables: the force per period and over the window, the gauges, probes;
 # then the force of the pressure over the face (cylinderPressure). delta=D: the delta-SPH
-# coefficient instead of the tutorial's; hCoef=C: h = C dx instead of the tutorial's 1.5 dx;
-# layers=N: N boundary layers on the walls and the cylinder (wallLayout) instead of 2, the paddle
-# at least N dx thick (grown towards x = 0) and the domain box grown to hold the walls' layers:
-# walls as thick as the kernel's support 2h need N >= 2 hCoef. models: entries appended to
+# coefficient instead of the tutorial's 0.02; hCoef=C: h = C dx instead of the tutorial's 2.5 dx;
+# layers=N: N boundary layers on the walls and the cylinder (wallLayout) instead of the tutorial's
+# 5, the paddle max(N, 3) dx thick behind its face at x = 0.2 m, the back wall and the domain box
+# moved with them (setCylinderLayers, cylinderBasin.sh.inc): walls as thick as the kernel's
+# support 2h need N >= 2 hCoef. models: entries appended to
 # constant/sphProperties, e.g. models='kernelCorrection CSPM; turbulence SPS;' (docs/models.md).
 # height=H: the wave maker's target height instead of case A's 6 cm; the theory stays case A's
 # (compare with --phase's figures, which are taken against the height that arrives).
 # relax=lattice: no relaxed start beside the cylinder (the tutorial's since session 30), as every
 # run of this script documented before then. maxDt=S: controlDict's maxDeltaT S s instead of the
-# tutorial's 0.001 (at h = 2.5 dx and cfl=0.4 that cap sets the step); minWall=M: minWallDistance M
+# tutorial's 0.002 (at h = 2.5 dx and cfl=0.4 that cap sets the step); minWall=M: minWallDistance M
 # (fluid laid M dx from every boundary particle, docs/geometry.md); cfl=C: cflNumber C instead of
-# the tutorial's 0.2 (the full basin's runs in bin/validate take 0.4).
+# the tutorial's 0.4. Until session 33 the tutorial was h = 1.5 dx, 2 layers, delta 0.1, maxDt
+# 0.001 and cfl 0.2: `hCoef=1.5 layers=2 delta=0.1 maxDt=0.001 cfl=0.2` is a run of then.
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$1 dx=$2 walls=${3:-paper}
@@ -33,7 +35,7 @@ for v in delta hCoef height maxDt minWall cfl; do  # checked before DIR is repla
   val=${!v:-}
   [ -z "$val" ] || [[ "$val" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderChannel.sh: $v '$val': expected a positive number" >&2; exit 1; }
 done
-case "${layers:-1}" in '' | *[!0-9]*) echo "cylinderChannel.sh: layers '$layers': expected a whole number" >&2; exit 1 ;; esac
+case "${layers:-1}" in [1-9]) ;; *) echo "cylinderChannel.sh: layers '$layers': expected 1 to 9" >&2; exit 1 ;; esac
 . "$root/etc/bashrc"
 PY=${PY:-/usr/bin/python3}
 rm -rf "$dir"
@@ -43,8 +45,8 @@ cd "$dir"
 rm -f Allrun Allclean
 f=system/setupDict
 case "${relax:-}" in "") ;; lattice) sed -i "/^        relaxFluid /d" $f ;; *) echo "cylinderChannel.sh: relax '$relax': expected lattice" >&2; exit 1 ;; esac
-sed -i "s/^dx .*/dx          $dx;/; s/(12.1  5.1  1.5)/(8.1 1.6 1.5)/; s/(12 5 0.8)/(8 1.5 0.8)/; s/(0.2 5 0.8)/(0.2 1.5 0.8)/" $f
-sed -i 's/(12 5 $depth)/(8 1.5 $depth)/; s/(6.6 2.5 -0.15)/(3.6 0.75 -0.15)/; s/(6.6 2.5 0.8)/(3.6 0.75 0.8)/' $f
+sed -i "s/^dx .*/dx          $dx;/; s/(12.1 5.3 1.5)/(8.1 1.8 1.5)/; s/(12 5 0.8)/(8 1.5 0.8)/; s/(0.2 5 0.8)/(0.2 1.5 0.8)/" $f
+sed -i 's/(12 5 $depth)/(8 1.5 $depth)/; s/(6.6 2.5 -0.3)/(3.6 0.75 -0.3)/; s/(6.6 2.5 0.8)/(3.6 0.75 0.8)/' $f
 sed -i 's/x0              9;/x0              5;/' constant/waveProperties
 c=system/controlDict
 sed -i 's/^endTime .*/endTime         9.6;/; s/(6.6 2.5 0)/(3.6 0.75 0)/; s/(6.6 2.5 0.8)/(3.6 0.75 0.8)/' $c
@@ -69,8 +71,8 @@ if [ -n "${height:-}" ]; then
   grep -q "^        height  *$height;" constant/waveProperties || { echo "cylinderChannel.sh: no height entry to set" >&2; exit 1; }
 fi
 if [ -n "${cfl:-}" ]; then
-  sed -i "s/^    cflNumber  *0.2;/    cflNumber   $cfl;/" constant/sphProperties
-  grep -q "^    cflNumber  *$cfl;" constant/sphProperties || { echo "cylinderChannel.sh: no cflNumber 0.2 entry to set" >&2; exit 1; }
+  sed -i "s/^\(    cflNumber  *\)[0-9.]*;/\1$cfl;/" constant/sphProperties
+  grep -q "^    cflNumber  *$cfl;" constant/sphProperties || { echo "cylinderChannel.sh: no cflNumber entry to set" >&2; exit 1; }
 fi
 if [ -n "${maxDt:-}" ]; then
   sed -i "s/^maxDeltaT .*/maxDeltaT       $maxDt;/" $c
@@ -83,18 +85,12 @@ fi
 if [ -n "${models:-}" ]; then
   printf '%s\n' "$models" >> constant/sphProperties
 fi
-if [ -n "${layers:-}" ]; then
-  sed -i "s/^depth .*/&\n\nwallLayout\n{\n    layers      $layers;\n}/" $f
-  # the paddle: from x = 0.2 - max(3, N) dx to 0.2; the domain's lower corner beyond the walls' layers
-  read -r pmin dmin dx8 dy < <(awk -v n="$layers" -v dx="$dx" 'BEGIN { g = (n + 1) * dx
-    printf "%.6g %.6g %.6g %.6g\n", 0.2 - (n > 3 ? n : 3) * dx, -g, 8 + g, 1.5 + g }')
-  sed -i "s/min     (0.05 0 0);/min     ($pmin 0 0);/; s/min (-0.1 -0.1 -0.1);/min ($dmin $dmin $dmin);/; s/(8.1 1.6 1.5)/($dx8 $dy 1.5)/" $f
-  grep -q "layers      $layers;" $f && grep -q "min     ($pmin 0 0);" $f && grep -q "min ($dmin $dmin $dmin);" $f && grep -q "($dx8 $dy 1.5)" $f || {
-    echo "cylinderChannel.sh: could not set layers=$layers in $f" >&2
-    exit 1
-  }
-fi
-grep -q "x0              5;" constant/waveProperties && grep -q "(8 1.5 0.8)" $f && grep -q "(3.6 0.75 0)" $c && grep -q "(3.85 0.75 0.4)" $c || {
+# the plates, back wall, cylinder's foot and domain fitted to DX and the layers (the tutorial's
+# are at dx 0.05)
+. "$root/tests/validation/cylinderBasin.sh.inc"
+setCylinderLayers "${layers:-$(sed -n 's/^wallLayout { layers \([0-9]*\); }.*/\1/p' $f)}" 1.5 || exit 1
+grep -q "x0              5;" constant/waveProperties && grep -q "(8 1.5 0.8)" $f && grep -q "(3.6 0.75 0)" $c && grep -q "(3.85 0.75 0.4)" $c &&
+  grep -q "^    max (8.1 [0-9.]* 1.5);" $f && grep -q "(3.6 0.75 -[0-9.]*)" $f || {
   echo "cylinderChannel.sh: the tutorial's dictionaries changed; update the edits" >&2
   exit 1
 }

@@ -8,7 +8,8 @@
 # with densityFromPressure lost fluid through the seam (172 particles) and its force scattered
 # by 98 N; the other three lost none and scattered by under 0.5 N. Since session 16 setupCase
 # keeps the bed's particles in the cylinder's skin (docs/geometry.md) and none is lost. Since
-# session 30 the runs start relaxed beside the cylinder, as the tutorial (relax=lattice: not).
+# session 30 the runs start relaxed beside the cylinder, as the tutorial (relax=lattice: not);
+# since session 34 they are at the tutorial's h = 2.5 dx with 5 wall layers.
 #   [relax=lattice] tests/validation/cylinderSeam.sh [DIR]   (default validation/cylinderSeam)
 set -u
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -30,7 +31,8 @@ one() {  # NAME: through|onbed - paper|dfp
 import re
 s = open("system/setupDict").read()
 s = re.sub(r"    paddle .*?\n    \}\n", "", s, flags=re.S)
-for a, b in (("max (12.1  5.1  1.5);", "max (1.3  1.3  1.5);"), ("max     (12 5 0.8);", "max     (1.2 1.2 0.8);"),
+for a, b in (("max (12.1 5.3 1.5);", "max (1.5 1.5 1.5);"), ("max     (12 5 0.8);", "max     (1.2 1.2 0.8);"),
+             ("min     (-0.1 0 0);", "min     (0 0 0);"),
              ("max     (12 5 $depth);", "max     (1.2 1.2 $depth);"), ("min     (0.2 0 0);", "min     (0 0 0);"),
              ("point1  (6.6 2.5 ", "point1  (0.6 0.6 "), ("point2  (6.6 2.5 0.8);", "point2  (0.6 0.6 0.8);")):
     assert a in s, a

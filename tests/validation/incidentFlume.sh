@@ -10,7 +10,9 @@
 # Prints the first harmonic of eta per period at each gauge over H/2, the mean at the axis over
 # the cylinder's window 9-13 s (emptyBasin.py), and the kinematics at x = 6 m per the volume
 # gauge's eta (incidentKinematics.py); with endTime >= 20 s also the wave's celerity over 1-8 m.
-# hCoef=C: h = C dx, with ceil(2C) wall layers and a paddle as thick (the kernel's support);
+# hCoef=C: h = C dx instead of the tutorial's (2.5 since session 34), with ceil(2C) wall layers and
+# a paddle as thick (the kernel's support; before session 34 a run without hCoef was at 1.5 dx
+# with waveBasin3D's 2 layers);
 # absorption=no: the paddle's active absorption off; models:
 # entries appended to constant/sphProperties (e.g. 'shifting fickian;'); dim=2: the same case in
 # the x-z plane (2D kernel, no y), to tell what is 3D's from what is the scheme's; width: the
@@ -36,7 +38,7 @@ cd "$dir"
 rm -f Allrun Allclean
 cp "$root/tutorials/verticalCylinder3D/constant/sphProperties" "$root/tutorials/verticalCylinder3D/constant/waveProperties" constant/
 [ "${dim:-3}" = 2 ] || echo "periodic        (y);" >> constant/sphProperties
-sed -i 's/^    cflNumber  *0.2;/    cflNumber   0.4;/' constant/sphProperties
+sed -i 's/^\(    cflNumber  *\)[0-9.]*;/\10.4;/' constant/sphProperties
 [ -z "${models:-}" ] || echo "$models" >> constant/sphProperties
 # the width: whole lattice spacings, about 0.4 m (or width)
 read -r W yc <<< "$($PY -c "n = max(4, round(${width:-0.4} / $dx)); print('%.10g %.10g' % (n * $dx, n * $dx / 2))")"
@@ -47,12 +49,15 @@ f=system/setupDict
 sed -i "s/^dx .*/dx          $dx;/; s/(12.1 2  1.5)/($L1 $W 1.5)/; s/(12 2 0.8)/($L $W 0.8)/; s/(0.2 2 0.8)/(0.2 $W 0.8)/; s/(12 2 0.5)/($L $W 0.5)/" $f
 sed -i "s/^\( *x0 *\)9;/\1$x0;/" constant/waveProperties
 grep -q "x0 *$x0;" constant/waveProperties || { echo "incidentFlume.sh: the sponge's x0 entry was not found" >&2; exit 1; }
-if [ -n "${hCoef:-}" ]; then
+hCoef=${hCoef:-$(sed -n 's/^hCoef  *\([0-9.]*\);.*/\1/p' constant/sphProperties)}
+if [ -n "$hCoef" ]; then
   sed -i "s/^hCoef  *[0-9.]*;/hCoef           $hCoef;/" constant/sphProperties
   grep -q "^hCoef  *$hCoef;" constant/sphProperties || { echo "incidentFlume.sh: no hCoef entry to set" >&2; exit 1; }
   read -r N px wx dmin <<< "$($PY -c "import math; n = math.ceil(2 * $hCoef); px = 0.2 - n * $dx; print(n, '%.10g %.10g %.10g' % (px, px - 0.25, px - 0.25 - (n + 1) * $dx))")"
   sed -i "s/^\(dx .*\)/\1\nwallLayout { layers $N; }/; s/min (-0.1 0 -0.1);/min ($dmin 0 -0.4);/" $f
   sed -i "s/max ($L1 $W 1.5);/max ($L4 $W 1.5);/; s/        min     (0 0 0);/        min     ($wx 0 0);/; s/        min     (0.05 0 0);/        min     ($px 0 0);/" $f
+  grep -q "^wallLayout { layers $N; }" $f && grep -q "min ($dmin 0 -0.4);" $f && grep -q "min     ($px 0 0);" $f ||
+    { echo "incidentFlume.sh: waveBasin3D's domain, walls or paddle were not found in $f" >&2; exit 1; }
 fi
 [ "${dim:-3}" = 3 ] || sed -i 's/^dimension .*/dimension   2;/; s/open    (yMin yMax zMax);.*/open    (zMax);/' $f
 [ "${absorption:-yes}" = yes ] || sed -i 's/activeAbsorption yes;/activeAbsorption no; /' constant/waveProperties
