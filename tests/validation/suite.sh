@@ -301,8 +301,9 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   # cylinderMaxDt=S: controlDict's maxDeltaT S s instead of 0.002 (label -maxDtS): at h = 2.5 dx
   # the cap, not the CFL, sets the step (session 33).
   # Until session 33 the tutorial was h = 1.5 dx, 2 wall layers, delta 0.1 and maxDeltaT 0.001 s:
-  # a run labelled before session 34 is the one labelled now with -h1.5-layers2-delta0.1-maxDt0.001
-  # inserted before its other options (the domain box aside: no fluid left it).
+  # a run labelled before session 34 is made now with cylinderHCoef=1.5 cylinderLayers=2
+  # cylinderDelta=0.1 cylinderMaxDt=0.001 added (-h1.5-layers2-delta0.1-maxDt0.001 in the label;
+  # only the domain box differs, and no fluid left it).
   # cylinderFluidLayers=N: the fluid within N dx of the cylinder laid in rings about it
   # (setupDict's fluidLayers, docs/geometry.md), not the lattice cut by its face (label -fluidLayersN).
   # cylinderRelax=lattice: no relaxed start beside the cylinder (label -lattice: the tutorial
@@ -325,40 +326,40 @@ cylinderCases() {  # DX CFL CASE...: the paper's §6, A (H = 6 cm; force and mom
   esac
   [ "${cylinderPrecision:-single}" = single ] || ops+=("echo 'precision $cylinderPrecision;' >> constant/sphProperties")
   if [ -n "${cylinderHCoef:-}" ]; then
-    [[ "$cylinderHCoef" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderHCoef: a positive number, not '$cylinderHCoef'" >&2; return 1; }
+    [[ "$cylinderHCoef" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderHCoef: a positive number, not '$cylinderHCoef'" >&2; suiteFailed=1; return 1; }
     ops+=("setCylinderHCoef $cylinderHCoef ${cylinderLayers:-}")
   fi
   if [ -n "${cylinderLayers:-}" ]; then
-    [[ "$cylinderLayers" =~ ^[1-9]$ ]] || { echo "cylinderLayers: 1 to 9 wall layers, not '$cylinderLayers'" >&2; return 1; }
+    [[ "$cylinderLayers" =~ ^[1-9]$ ]] || { echo "cylinderLayers: 1 to 9 wall layers, not '$cylinderLayers'" >&2; suiteFailed=1; return 1; }
     [ -n "${cylinderHCoef:-}" ] || ops+=("setCylinderLayers $cylinderLayers")
   fi
   if [ -n "${cylinderMinWall:-}" ]; then
-    [[ "$cylinderMinWall" =~ ^0?\.[0-9]+$ ]] || { echo "cylinderMinWall: a fraction of dx, not '$cylinderMinWall'" >&2; return 1; }
+    [[ "$cylinderMinWall" =~ ^0?\.[0-9]+$ ]] || { echo "cylinderMinWall: a fraction of dx, not '$cylinderMinWall'" >&2; suiteFailed=1; return 1; }
     ops+=("setMinWallDistance $cylinderMinWall")
   fi
   if [ -n "${cylinderDelta:-}" ]; then
-    [[ "$cylinderDelta" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderDelta: a positive number, not '$cylinderDelta'" >&2; return 1; }
+    [[ "$cylinderDelta" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderDelta: a positive number, not '$cylinderDelta'" >&2; suiteFailed=1; return 1; }
     ops+=("setDelta $cylinderDelta")
   fi
   if [ -n "${cylinderMaxDt:-}" ]; then
-    [[ "$cylinderMaxDt" =~ ^0?\.[0-9]+$ ]] || { echo "cylinderMaxDt: a time step in s below 1, not '$cylinderMaxDt'" >&2; return 1; }
+    [[ "$cylinderMaxDt" =~ ^0?\.[0-9]+$ ]] || { echo "cylinderMaxDt: a time step in s below 1, not '$cylinderMaxDt'" >&2; suiteFailed=1; return 1; }
     ops+=("setKey system/controlDict maxDeltaT $cylinderMaxDt")
   fi
   if [ -n "${cylinderFluidLayers:-}" ]; then
-    [[ "$cylinderFluidLayers" =~ ^[1-6]$ ]] || { echo "cylinderFluidLayers: 1 to 6, not '$cylinderFluidLayers'" >&2; return 1; }
+    [[ "$cylinderFluidLayers" =~ ^[1-6]$ ]] || { echo "cylinderFluidLayers: 1 to 6, not '$cylinderFluidLayers'" >&2; suiteFailed=1; return 1; }
     ops+=("setCylinderFluidLayers $cylinderFluidLayers")
   fi
   case "${cylinderRelax:-}" in
     "") ;;
     lattice) ops+=("setCylinderRelax lattice") ;;
     *)
-      [[ "$cylinderRelax" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderRelax: lattice or a band [m], not '$cylinderRelax'" >&2; return 1; }
+      [[ "$cylinderRelax" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "cylinderRelax: lattice or a band [m], not '$cylinderRelax'" >&2; suiteFailed=1; return 1; }
       ops+=("setCylinderRelax $cylinderRelax") ;;
   esac
   case "${cylinderSides:-walls}" in
     walls) ;;
     periodic) ops+=(setPeriodicSides) ;;
-    *) echo "cylinderSides: walls or periodic, not '$cylinderSides'" >&2; return 1 ;;
+    *) echo "cylinderSides: walls or periodic, not '$cylinderSides'" >&2; suiteFailed=1; return 1 ;;
   esac
   if [ "${cylinderEmpty:-}" = yes ]; then
     ops+=("perl -0pi -e 's/    cylinder[^\\n]*\\n    \\{.*?\\n    \\}[^\\n]*\\n//s' system/setupDict"
