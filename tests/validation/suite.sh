@@ -484,7 +484,7 @@ stability() {
 }
 
 # standardRuns: the issues' targets at the tutorials' resolutions, with one coarser and one finer
-# where a 2D run is cheap, the wave models' table and the stability suite: about 6 h on 2 threads
+# where a 2D run is cheap, the wave models' table and the stability suite: about 7 h on 2 threads
 # (docs/validation.md, "The validation suite", the cost of each run).
 standardRuns() {
   hydrostaticLadder 5 0.02 0.01 0.005
