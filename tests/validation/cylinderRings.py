@@ -24,6 +24,11 @@ from records import latest  # noqa: E402
 from regularWaves import wavenumber  # noqa: E402
 
 
+# sphbasin's postProcess, not OpenFOAM's of the same name (Debian's /usr/bin/postProcess)
+root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+postProcess = os.path.join(os.environ.get("SPH_BUILD_DIR", os.path.join(root, "build")), "bin", "postProcess")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("case")
@@ -47,6 +52,8 @@ def main():
         sys.exit("cylinderRings: %s: not a finished cylinder case (no postProcessing/cylinder/*/force.dat)" % case)
     folders = sorted((f for f in os.listdir(case) if os.path.exists(os.path.join(case, f, "particles.h5"))), key=float)
     times = np.array([float(f) for f in folders if o.window[0] - 1e-9 <= float(f) <= o.window[1] + 1e-9])
+    if not os.access(postProcess, os.X_OK):
+        sys.exit("cylinderRings: no %s (build sphbasin first: bin/build)" % postProcess)
     if len(times) < 5:
         sys.exit("cylinderRings: fewer than 5 time folders in the window %g-%g s" % tuple(o.window))
     cd = os.path.join(case, "system", "controlDict")
@@ -62,7 +69,7 @@ def main():
             % (n, o.axis[0], o.axis[1], o.axis[0], o.axis[1], 1.6 * o.d, R, o.axis[0], o.axis[1])
             for n, R in zip(names, o.radii))
         open(cd, "w").write(s[:j] + add + s[j:])
-        cmd = ["postProcess", "-case", case, "-time", "%g:%g" % (times[0], times[-1])]
+        cmd = [postProcess, "-case", case, "-time", "%g:%g" % (times[0], times[-1])]
         for n in names:
             cmd += ["-func", n]
         subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
