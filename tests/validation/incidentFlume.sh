@@ -5,14 +5,15 @@
 # at the cylinder's face (6.37 m) and axis (6.6 m) on the centre line, each as a crossing
 # (surfaceElevation) and from the column's volume (meanLevel); p and U every 5 cm up the column
 # at x = 6 m. A few minutes a run at dx 0.05 on 2 threads, against the basin's 35 minutes.
-#   [hCoef=C] [absorption=no] [models='TEXT'] [dim=2] [width=W] [length=L endTime=T]
+#   [hCoef=C] [layers=N] [absorption=no] [models='TEXT'] [dim=2] [width=W] [length=L endTime=T]
 #   tests/validation/incidentFlume.sh DIR DX
 # Prints the first harmonic of eta per period at each gauge over H/2, the mean at the axis over
 # the cylinder's window 9-13 s (emptyBasin.py), and the kinematics at x = 6 m per the volume
 # gauge's eta (incidentKinematics.py); with endTime >= 20 s also the wave's celerity over 1-8 m.
 # hCoef=C: h = C dx instead of the tutorial's (2.5 since session 34), with ceil(2C) wall layers and
 # a paddle as thick (the kernel's support; before session 34 a run without hCoef was at 1.5 dx
-# with waveBasin3D's 2 layers);
+# with waveBasin3D's 2 layers: `hCoef=1.5 layers=2` now, the wall behind the paddle aside);
+# layers=N: N wall layers instead;
 # absorption=no: the paddle's active absorption off; models:
 # entries appended to constant/sphProperties (e.g. 'shifting fickian;'); dim=2: the same case in
 # the x-z plane (2D kernel, no y), to tell what is 3D's from what is the scheme's; width: the
@@ -21,12 +22,13 @@
 # sees no wave come back from it.
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
-[ $# -eq 2 ] || { echo "usage: [hCoef=C] [absorption=no] [models=TEXT] [dim=2] [width=W] [length=L endTime=T] incidentFlume.sh DIR DX" >&2; exit 1; }
+[ $# -eq 2 ] || { echo "usage: [hCoef=C] [layers=N] [absorption=no] [models=TEXT] [dim=2] [width=W] [length=L endTime=T] incidentFlume.sh DIR DX" >&2; exit 1; }
 dir=$1 dx=$2
 for v in dx hCoef width length endTime; do
   val=${!v:-}
   [ -z "$val" ] || [[ "$val" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "incidentFlume.sh: $v '$val': expected a positive number" >&2; exit 1; }
 done
+case "${layers:-1}" in [1-9]) ;; *) echo "incidentFlume.sh: layers '$layers': expected 1 to 9" >&2; exit 1 ;; esac
 case "${absorption:-yes}" in yes | no) ;; *) echo "incidentFlume.sh: absorption '$absorption': expected yes or no" >&2; exit 1 ;; esac
 case "${dim:-3}" in 2 | 3) ;; *) echo "incidentFlume.sh: dim '$dim': expected 2 or 3" >&2; exit 1 ;; esac
 . "$root/etc/bashrc"
@@ -53,7 +55,7 @@ hCoef=${hCoef:-$(sed -n 's/^hCoef  *\([0-9.]*\);.*/\1/p' constant/sphProperties)
 if [ -n "$hCoef" ]; then
   sed -i "s/^hCoef  *[0-9.]*;/hCoef           $hCoef;/" constant/sphProperties
   grep -q "^hCoef  *$hCoef;" constant/sphProperties || { echo "incidentFlume.sh: no hCoef entry to set" >&2; exit 1; }
-  read -r N px wx dmin <<< "$($PY -c "import math; n = math.ceil(2 * $hCoef); px = 0.2 - n * $dx; print(n, '%.10g %.10g %.10g' % (px, px - 0.25, px - 0.25 - (n + 1) * $dx))")"
+  read -r N px wx dmin <<< "$($PY -c "import math; n = ${layers:-math.ceil(2 * $hCoef)}; px = 0.2 - max(n, 3) * $dx; print(n, '%.10g %.10g %.10g' % (px, px - 0.25, px - 0.25 - (n + 1) * $dx))")"
   sed -i "s/^\(dx .*\)/\1\nwallLayout { layers $N; }/; s/min (-0.1 0 -0.1);/min ($dmin 0 -0.4);/" $f
   sed -i "s/max ($L1 $W 1.5);/max ($L4 $W 1.5);/; s/        min     (0 0 0);/        min     ($wx 0 0);/; s/        min     (0.05 0 0);/        min     ($px 0 0);/" $f
   grep -q "^wallLayout { layers $N; }" $f && grep -q "min ($dmin 0 -0.4);" $f && grep -q "min     ($px 0 0);" $f ||
