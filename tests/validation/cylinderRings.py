@@ -17,10 +17,10 @@ import sys
 
 import h5py
 import numpy as np
-from scipy.special import h1vp, hankel1, jv, jvp
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "regression", "checks"))
 from records import latest  # noqa: E402
+from diffraction import radialMode1  # noqa: E402
 from regularWaves import wavenumber  # noqa: E402
 
 
@@ -42,10 +42,9 @@ def main():
     o = ap.parse_args()
     rho, g, w = 1000.0, 9.81, 2 * np.pi / o.T
     k = wavenumber(o.T, o.d)
-    A = jvp(1, k * o.a) / h1vp(1, k * o.a)
 
     def theory(R):  # |F_x| of linear diffraction's pressure on the ring r = R, bed to still level
-        return rho * g * o.H / 2 * np.tanh(k * o.d) / k * 2 * np.pi * R * abs(jv(1, k * R) - A * hankel1(1, k * R))
+        return rho * g * o.H / 2 * np.tanh(k * o.d) / k * 2 * np.pi * R * abs(radialMode1(k, o.a, R))
 
     case = o.case
     if not os.path.isdir(case) or latest(case, "cylinder", "force.dat") is None:

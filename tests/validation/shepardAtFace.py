@@ -11,9 +11,9 @@ import os
 import sys
 
 import numpy as np
-from scipy.special import h1vp, hankel1, jv, jvp
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "regression", "checks"))
+from diffraction import radialMode1  # noqa: E402
 from regularWaves import wavenumber  # noqa: E402
 
 
@@ -24,10 +24,9 @@ def main():
     o = ap.parse_args()
     a, d = 0.23, 0.5
     k = wavenumber(1.2, d)
-    A = jvp(1, k * a) / h1vp(1, k * a)
 
     def mode(r, th, z):
-        return (jv(1, k * r) - A * hankel1(1, k * r)) * np.cos(th) * np.cosh(k * z) / np.cosh(k * d)
+        return radialMode1(k, a, r) * np.cos(th) * np.cosh(k * z) / np.cosh(k * d)
 
     for c in o.hcoef:
         h = c * o.dx
